@@ -1,0 +1,52 @@
+# Test registration. Every test executable is one CTest test.
+#
+# Integration tests talk over real DDS; each gets a DDS domain id of its own (in the environment
+# as PMESH_TEST_DOMAIN) so that `ctest -j2` can run them side by side without crosstalk.
+# Domain ids 0..9 are left to people running the demo by hand.
+set_property(GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN 10)
+
+function(_pmesh_add_gtest kind name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE PMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             PMESH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_test(NAME ${name} COMMAND ${name})
+  get_property(domain GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN)
+  math(EXPR next "${domain} + 1")
+  if(next GREATER 230)
+    message(FATAL_ERROR "out of DDS domain ids for tests")
+  endif()
+  set_property(GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN ${next})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  set_tests_properties(${name} PROPERTIES
+    LABELS "${kind};${ARG_LABELS}"
+    TIMEOUT ${ARG_TIMEOUT}
+    ENVIRONMENT "PMESH_TEST_DOMAIN=${domain};PMESH_BIN_DIR=${PROJECT_BINARY_DIR}/bin;${ARG_ENVIRONMENT}")
+endfunction()
+
+# pmesh_add_unit_test(NAME SOURCES ... LIBS ...): fast, no DDS, no processes.
+function(pmesh_add_unit_test name)
+  _pmesh_add_gtest(unit ${name} ${ARGN})
+endfunction()
+
+# pmesh_add_integration_test(NAME SOURCES ... LIBS ...): real processes over real DDS.
+function(pmesh_add_integration_test name)
+  _pmesh_add_gtest(integration ${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE pmesh_test_support)
+endfunction()
+
+# Adds every immediate subfolder of the current folder that has a CMakeLists.txt, so that a new
+# module (or its tests) joins the build without editing a shared list.
+function(pmesh_add_present_subdirectories)
+  file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT children)
+  foreach(child ${children})
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+      add_subdirectory(${child})
+    endif()
+  endforeach()
+endfunction()

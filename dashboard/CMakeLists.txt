@@ -1,0 +1,1 @@
+# dashboard: see its module README; filled in by its issue.

@@ -1,0 +1,30 @@
+// ShutdownSignal: turns SIGINT and SIGTERM into a flag that service loops poll and a wait that
+// returns early, without doing anything unsafe inside a signal handler.
+//
+// install() blocks the two signals in the calling thread (so in every thread created after it,
+// Cyclone's included) and starts one thread that receives them with sigwait().
+#pragma once
+
+#include <chrono>
+
+namespace pmesh {
+
+class ShutdownSignal {
+ public:
+  // Call once, at the top of main, before any other thread starts.
+  static void install();
+
+  // True once SIGINT or SIGTERM arrived, or request() was called.
+  static bool requested();
+
+  // Asks for shutdown from inside the program (a fatal error, the end of --duration).
+  static void request();
+
+  // Sleeps for `duration` or until shutdown is requested; false when shutdown was requested.
+  static bool wait_for(std::chrono::nanoseconds duration);
+
+  // The signal that asked for shutdown, 0 when none did.
+  static int signal_number();
+};
+
+}  // namespace pmesh

@@ -1,0 +1,1 @@
+pmesh_add_present_subdirectories()

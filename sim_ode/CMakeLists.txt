@@ -1,0 +1,1 @@
+# sim_ode: see its module README; filled in by its issue.
