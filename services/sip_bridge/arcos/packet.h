@@ -1,0 +1,23 @@
+// ARCOS/SIP framing: 0xFA 0xFB, a byte count N, then N bytes (payload, then a 2-byte checksum
+// sent high byte first). N = payload length + 2. See ../../../../shared/ARCOS.md, "Framing".
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace pmesh::arcos {
+
+inline constexpr uint8_t kHeader0 = 0xFA;
+inline constexpr uint8_t kHeader1 = 0xFB;
+inline constexpr std::size_t kMaxPayload = 252;  // N is one byte and includes the checksum
+
+// The ARCOS checksum of a payload: big-endian 16-bit word sums, an odd last byte XORed into the
+// low byte.
+uint16_t checksum(std::span<const uint8_t> payload);
+
+// A whole packet (header, count, payload, checksum) for `payload`; throws std::length_error when
+// the payload is longer than kMaxPayload.
+std::vector<uint8_t> frame_packet(std::span<const uint8_t> payload);
+
+}  // namespace pmesh::arcos

@@ -1,0 +1,62 @@
+// ArcosServer: the simulator's robot microcontroller, as an ARCOS server on TCP (default
+// 127.0.0.1:8101, like MobileSim) and optionally on a pseudo-terminal (a serial robot). It runs
+// on the simulator's clock: the simulation loop calls poll() with simulated time, and SIPs go out
+// every 100 simulated ms, the watchdog counts simulated seconds. Non-blocking; never throws on
+// what a client sends.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "sim_ode/arcos_server/robot_port.h"
+
+namespace pmesh::sim {
+
+struct ArcosServerConfig {
+  std::string bind_address = "127.0.0.1";
+  uint16_t port = 8101;             // 0: pick a free port (tests); see ArcosServer::port()
+  std::string pty_link;             // non-empty: also serve on a pty, symlinked at this path
+  std::string robot_name = "pioneer-sim";
+  std::string robot_type = "Pioneer";
+  std::string robot_subtype = "p3at";
+  std::chrono::nanoseconds sip_period = std::chrono::milliseconds(100);
+  std::chrono::nanoseconds watchdog = std::chrono::seconds(2);
+  double dist_conv_factor = 0.465;  // SIP x/y units per mm is 1/this (p3at)
+};
+
+struct ArcosServerStats {
+  uint64_t connections = 0;
+  uint64_t commands = 0;            // well-formed commands handled
+  uint64_t unknown_commands = 0;    // accepted and ignored
+  uint64_t malformed_commands = 0;  // bad argument encoding
+  uint64_t garbage_bytes = 0;
+  uint64_t bad_checksums = 0;
+  uint64_t truncated = 0;
+  uint64_t sips_sent = 0;
+  uint64_t watchdog_stops = 0;
+};
+
+class ArcosServer {
+ public:
+  ArcosServer(ArcosServerConfig config, RobotPort& robot);  // binds; throws naming the address on failure
+  ~ArcosServer();
+  ArcosServer(const ArcosServer&) = delete;
+  ArcosServer& operator=(const ArcosServer&) = delete;
+
+  // Accepts, reads and handles commands, and sends a SIP when one is due. `sim_time` is the
+  // simulator's clock since its start.
+  void poll(std::chrono::nanoseconds sim_time);
+
+  uint16_t port() const;             // the TCP port actually bound
+  std::string pty_path() const;      // the pty's slave device, empty when none
+  bool client_open() const;          // a client has sent OPEN and not CLOSE
+  const ArcosServerStats& stats() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pmesh::sim
