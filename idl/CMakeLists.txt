@@ -31,6 +31,7 @@ add_library(pmesh_runtime
   runtime/clock.cc
   runtime/cyclone_config.cc
   runtime/dds_error.cc
+  runtime/discovery.cc
   runtime/endpoint_status.cc
   runtime/participant.cc
   runtime/qos_profile.cc)

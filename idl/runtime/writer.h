@@ -52,6 +52,12 @@ class Writer {
     return true;
   }
 
+  // Blocks until every matched reliable reader acknowledged what was written, or `timeout`
+  // passes; true when all was acknowledged. A short-lived writer (a tool) calls it before exiting.
+  bool wait_for_acks(std::chrono::nanoseconds timeout) const {
+    return dds_wait_for_acks(writer_.get(), timeout.count()) == DDS_RETCODE_OK;
+  }
+
   WriterStatus status() const {
     WriterStatus s = internal::cyclone_writer_status(writer_.get());
     s.samples_written = written_.load(std::memory_order_relaxed);
