@@ -2,6 +2,7 @@
 // sent high byte first). N = payload length + 2. See ../../../../shared/ARCOS.md, "Framing".
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -10,7 +11,8 @@ namespace pmesh::arcos {
 
 inline constexpr uint8_t kHeader0 = 0xFA;
 inline constexpr uint8_t kHeader1 = 0xFB;
-inline constexpr std::size_t kMaxPayload = 252;  // N is one byte and includes the checksum
+// N is one byte and includes the 2 checksum bytes. (ARIA itself never sends more than about 200.)
+inline constexpr std::size_t kMaxPayload = 253;
 
 // The ARCOS checksum of a payload: big-endian 16-bit word sums, an odd last byte XORed into the
 // low byte.

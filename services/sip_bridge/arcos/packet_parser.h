@@ -12,11 +12,11 @@
 namespace pmesh::arcos {
 
 struct ParserStats {
-  uint64_t packets = 0;         // good packets delivered
-  uint64_t garbage_bytes = 0;   // bytes skipped while looking for a header
-  uint64_t bad_checksums = 0;   // complete packets whose checksum was wrong
-  uint64_t bad_lengths = 0;     // byte counts that cannot be a packet (N < 2)
-  uint64_t truncated = 0;       // packets cut short by a new header (see below)
+  uint64_t packets = 0;        // good packets delivered
+  uint64_t garbage_bytes = 0;  // bytes skipped while looking for a header
+  uint64_t bad_checksums = 0;  // complete packets whose checksum was wrong
+  uint64_t bad_lengths = 0;    // byte counts that cannot be a packet (N < 3: no type byte)
+  uint64_t truncated = 0;      // packets cut short by a new header, or pending at reset()
   uint64_t dropped() const { return bad_checksums + bad_lengths + truncated; }
 };
 
