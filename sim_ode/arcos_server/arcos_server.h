@@ -3,6 +3,14 @@
 // on the simulator's clock: the simulation loop calls poll() with simulated time, and SIPs go out
 // every 100 simulated ms, the watchdog counts simulated seconds. Non-blocking; never throws on
 // what a client sends.
+//
+// Sessions: one TCP client at a time; a second one is accepted and closed at once (counted in
+// refused_connections), so it sees end-of-file and can retry. Each link (the TCP client, the pty)
+// has its own sync state: SYNC0, SYNC1, SYNC2 (answered with name, type, subtype), then OPEN
+// starts SIPs, CLOSE stops them and the robot and wants a new sync. A TCP client that goes away
+// stops the robot and ends its session. A pty peer that hangs up stops the robot too, but the
+// session stays open, as a real robot's does when its serial cable is pulled: the next peer sees
+// SIPs and must CLOSE and resync. Commands other than sync and OPEN/CLOSE act only while open.
 #pragma once
 
 #include <chrono>
@@ -16,14 +24,15 @@ namespace pmesh::sim {
 
 struct ArcosServerConfig {
   std::string bind_address = "127.0.0.1";
-  uint16_t port = 8101;             // 0: pick a free port (tests); see ArcosServer::port()
-  std::string pty_link;             // non-empty: also serve on a pty, symlinked at this path
+  uint16_t port = 8101;  // 0: pick a free port (tests); see ArcosServer::port()
+  std::string pty_link;  // non-empty: also serve on a pty, symlinked at this path
   std::string robot_name = "pioneer-sim";
   std::string robot_type = "Pioneer";
   std::string robot_subtype = "p3at";
   std::chrono::nanoseconds sip_period = std::chrono::milliseconds(100);
   std::chrono::nanoseconds watchdog = std::chrono::seconds(2);
   double dist_conv_factor = 0.465;  // SIP x/y units per mm is 1/this (p3at)
+  double vel2_divisor = 20;         // mm/s per VEL2 unit (p3at)
 };
 
 struct ArcosServerStats {
@@ -36,11 +45,15 @@ struct ArcosServerStats {
   uint64_t truncated = 0;
   uint64_t sips_sent = 0;
   uint64_t watchdog_stops = 0;
+  uint64_t refused_connections = 0;  // TCP clients turned away while another one was connected
+  uint64_t bad_lengths = 0;          // packets with an impossible byte count
+  uint64_t disconnects = 0;          // TCP clients gone, pty peers hung up
 };
 
 class ArcosServer {
  public:
-  ArcosServer(ArcosServerConfig config, RobotPort& robot);  // binds; throws naming the address on failure
+  ArcosServer(ArcosServerConfig config,
+              RobotPort& robot);  // binds; throws naming the address on failure
   ~ArcosServer();
   ArcosServer(const ArcosServer&) = delete;
   ArcosServer& operator=(const ArcosServer&) = delete;
@@ -49,9 +62,9 @@ class ArcosServer {
   // simulator's clock since its start.
   void poll(std::chrono::nanoseconds sim_time);
 
-  uint16_t port() const;             // the TCP port actually bound
-  std::string pty_path() const;      // the pty's slave device, empty when none
-  bool client_open() const;          // a client has sent OPEN and not CLOSE
+  uint16_t port() const;         // the TCP port actually bound
+  std::string pty_path() const;  // the pty's slave device, empty when none
+  bool client_open() const;      // a client has sent OPEN and not CLOSE
   const ArcosServerStats& stats() const;
 
  private:
