@@ -1,0 +1,200 @@
+#include "services/fuzzy_controller/controller_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+#include "ControllerTrace.h"
+#include "SonarScan.h"
+#include "StereoObstacle.h"
+#include "WheelCommand.h"
+#include "idl/runtime/clock.h"
+#include "idl/runtime/idl_fields.h"
+#include "idl/runtime/reader.h"
+#include "idl/runtime/writer.h"
+
+namespace pmesh::fuzzy {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kSource = "fuzzy-controller";
+
+SonarSnapshot snapshot_of(const pmesh_SonarScan& scan) {
+  SonarSnapshot s;
+  s.seq = scan.seq;
+  s.stamp_ns = scan.stamp_ns;
+  s.max_range_m = scan.max_range_m;
+  for (const pmesh_SonarReading& r : elements_of(scan.readings)) {
+    s.readings.push_back({r.index, r.range_m, r.echo, r.age_s});
+  }
+  return s;
+}
+
+StereoSnapshot snapshot_of(const pmesh_StereoObstacle& o) {
+  return {o.seq, o.stamp_ns, o.obstacle, o.front_distance_m};
+}
+
+pmesh_InputSource source_of(Source s) {
+  switch (s) {
+    case Source::Sonar:
+      return pmesh_SOURCE_SONAR;
+    case Source::Stereo:
+      return pmesh_SOURCE_STEREO;
+    case Source::None:
+      break;
+  }
+  return pmesh_SOURCE_NONE;
+}
+
+pmesh_ControllerMode mode_of(Mode m) {
+  switch (m) {
+    case Mode::Normal:
+      return pmesh_MODE_NORMAL;
+    case Mode::Degraded:
+      return pmesh_MODE_DEGRADED;
+    case Mode::Emergency:
+      return pmesh_MODE_EMERGENCY;
+    case Mode::Stopped:
+      break;
+  }
+  return pmesh_MODE_STOPPED;
+}
+
+// Writes one decision as a WheelCommand and a ControllerTrace.
+class Publisher {
+ public:
+  explicit Publisher(Participant& participant) : command_(participant), trace_(participant) {}
+
+  void publish(const Decision& d) {
+    pmesh_WheelCommand command{};
+    command.left_mps = static_cast<float>(d.left_mps);
+    command.right_mps = static_cast<float>(d.right_mps);
+    set_text(command.source, kSource);
+    command_.write(command);
+
+    pmesh_ControllerTrace trace{};
+    trace.stamp_ns = command.stamp_ns;
+    trace.sonar_seq = d.sonar_seq;
+    trace.stereo_seq = d.stereo_seq;
+    trace.left_front_m = static_cast<float>(d.inputs.left_front.value_m);
+    trace.right_front_m = static_cast<float>(d.inputs.right_front.value_m);
+    trace.front_m = static_cast<float>(d.inputs.front.value_m);
+    trace.left_front_source = source_of(d.inputs.left_front.source);
+    trace.right_front_source = source_of(d.inputs.right_front.source);
+    trace.front_source = source_of(d.inputs.front.source);
+    trace.fuzzy_left_mps = static_cast<float>(d.fuzzy_left_mps);
+    trace.fuzzy_right_mps = static_cast<float>(d.fuzzy_right_mps);
+    trace.left_mps = command.left_mps;
+    trace.right_mps = command.right_mps;
+    trace.mode = mode_of(d.mode);
+    set_text(trace.reason, d.reason);
+    trace.inference_time_s = static_cast<float>(d.inference_time_s);
+    rules_.resize(std::min<std::size_t>(d.rules.size(), 128));
+    for (std::size_t i = 0; i < rules_.size(); ++i) {
+      set_text(rules_[i].rule, d.rules[i].rule);
+      rules_[i].degree = static_cast<float>(d.rules[i].degree);
+    }
+    borrow_into(trace.rules, std::span(rules_));
+    trace_.write(trace);
+  }
+
+ private:
+  Writer<pmesh_WheelCommand> command_;
+  Writer<pmesh_ControllerTrace> trace_;
+  std::vector<pmesh_RuleActivation> rules_;
+};
+
+}  // namespace
+
+FuzzyControllerService::FuzzyControllerService(ServiceContext& context, ServiceConfig config,
+                                               FuzzyEngine engine)
+    : context_(context), config_(std::move(config)), core_(std::move(engine), config_.controller) {}
+
+int FuzzyControllerService::run() {
+  Participant& participant = context_.participant();
+  const std::string robot = context_.robot();
+  Reader<pmesh_SonarScan> sonar(participant, {.qos = std::nullopt, .robot = robot});
+  std::optional<Reader<pmesh_StereoObstacle>> stereo;
+  if (config_.use_stereo) {
+    stereo.emplace(
+        participant,
+        ReaderOptions{.qos = std::nullopt,
+                      .robot = config_.stereo_robot.empty() ? robot : config_.stereo_robot});
+  }
+  Publisher publisher(participant);
+
+  std::optional<StereoSnapshot> latest_stereo;
+  auto drain_stereo = [&] {
+    if (!stereo) return;
+    stereo->take_each([&](const pmesh_StereoObstacle& o, const dds_sample_info_t&) {
+      latest_stereo = snapshot_of(o);
+    });
+  };
+
+  const auto timeout = from_seconds(config_.scan_timeout_s);
+  auto last_scan = Clock::now();
+  auto last_stop = Clock::time_point{};
+  Mode last_mode = Mode::Stopped;
+  std::string last_reason;
+  bool stale_reported = false;
+  uint64_t steps = 0;
+
+  auto report = [&](const Decision& d) {
+    // Log mode changes only, not every step.
+    if (d.mode != last_mode || (d.mode == Mode::Stopped && d.reason != last_reason)) {
+      spdlog::info("mode {}: {}", to_string(d.mode), d.reason);
+      context_.set_state(d.mode == Mode::Normal || d.mode == Mode::Degraded
+                             ? pmesh_SERVICE_RUNNING
+                             : pmesh_SERVICE_DEGRADED,
+                         std::string(to_string(d.mode)) + ": " + d.reason);
+      last_mode = d.mode;
+      last_reason = d.reason;
+    }
+  };
+
+  // A stop right away: until the first scan nothing is known, and the robot must not move.
+  publisher.publish(ControllerCore::stop("waiting for the first SonarScan"));
+  while (!context_.stop_requested()) {
+    const std::size_t n = sonar.take_each(
+        [&](const pmesh_SonarScan& scan, const dds_sample_info_t&) {
+          drain_stereo();
+          const Decision d = core_.step(snapshot_of(scan), latest_stereo, now_ns());
+          publisher.publish(d);
+          report(d);
+          ++steps;
+        },
+        std::chrono::milliseconds(50));
+    const auto now = Clock::now();
+    if (n > 0) {
+      last_scan = now;
+      stale_reported = false;
+      continue;
+    }
+    drain_stereo();
+    // No scan for too long: stop, and keep saying so at the nominal control rate.
+    if (now - last_scan > timeout && now - last_stop >= std::chrono::milliseconds(100)) {
+      char reason[64];
+      std::snprintf(reason, sizeof reason, "no SonarScan for %.1f s", to_seconds(now - last_scan));
+      const Decision d = ControllerCore::stop(reason);
+      publisher.publish(d);
+      if (!stale_reported) {
+        spdlog::warn("no SonarScan for {:.1f} s: robot stopped", to_seconds(now - last_scan));
+        context_.set_state(pmesh_SERVICE_DEGRADED, "stopped: no SonarScan");
+        last_mode = Mode::Stopped;
+        last_reason.clear();
+        stale_reported = true;
+      }
+      last_stop = now;
+    }
+  }
+  // The last command is a stop. The writer is reliable; deleting it waits for acknowledgements.
+  publisher.publish(ControllerCore::stop("shutting down"));
+  spdlog::info("shutting down after {} steps; robot stopped", steps);
+  return 0;
+}
+
+}  // namespace pmesh::fuzzy

@@ -1,0 +1,105 @@
+// fuzzy-controller: the fuzzy obstacle-avoidance controller as a mesh service, or, with --eval,
+// a rule-base checker that needs no DDS.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "idl/service/common_options.h"
+#include "idl/service/service_context.h"
+#include "services/fuzzy_controller/controller_service.h"
+#include "services/fuzzy_controller/evaluation_report.h"
+#include "services/fuzzy_controller/fuzzy_engine.h"
+
+namespace {
+
+int evaluate(const std::string& rules, const std::vector<double>& values) {
+  for (double v : values) {
+    if (!std::isfinite(v)) {
+      std::fprintf(stderr, "fuzzy-controller: --eval values must be finite distances in metres\n");
+      return 2;
+    }
+  }
+  try {
+    pmesh::fuzzy::FuzzyEngine engine = pmesh::fuzzy::FuzzyEngine::from_file(rules);
+    const pmesh::fuzzy::EngineInputs inputs{values[0], values[1], values[2]};
+    std::cout << pmesh::fuzzy::format_evaluation(engine, inputs, engine.evaluate(inputs));
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fuzzy-controller: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  pmesh::CommonOptions common;
+  pmesh::fuzzy::ServiceConfig config;
+  auto& fusion = config.controller.fusion;
+  auto& safety = config.controller.safety;
+  auto& hold = config.controller.turn_hold;
+  std::string rules = PMESH_FUZZY_DEFAULT_RULES;
+  std::vector<double> eval;
+  std::string preferred = "left";
+  bool no_stereo = false;
+  bool no_turn_hold = false;
+
+  CLI::App app{
+      "fuzzy-controller: fuzzy obstacle avoidance from sonar and stereo distances to wheel speeds"};
+  pmesh::add_common_options(app, common, "fuzzy-controller");
+  app.add_option("--rules", rules, "FLL rule base")
+      ->check(CLI::ExistingFile)
+      ->capture_default_str();
+  app.add_option("--eval", eval,
+                 "evaluate the rule base for LEFT RIGHT FRONT (metres) and exit, without DDS")
+      ->expected(3);
+  app.add_option("--left-sonars", fusion.left_sonars, "sonars whose minimum is left_front")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--right-sonars", fusion.right_sonars, "sonars whose minimum is right_front")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--front-sonars", fusion.front_sonars,
+                 "sonars whose minimum is front without stereo")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--max-reading-age", fusion.max_reading_age_s,
+                 "sonar readings older than this are ignored, s")
+      ->capture_default_str();
+  app.add_option("--stereo-max-age", fusion.stereo_max_age_s,
+                 "stereo results older than this are stale, s")
+      ->capture_default_str();
+  app.add_option("--blind-zone", fusion.stereo_blind_zone_m, "the camera's blind zone, m")
+      ->capture_default_str();
+  app.add_flag("--no-stereo", no_stereo, "sonar only: do not read StereoObstacle");
+  app.add_option("--stereo-robot", config.stereo_robot,
+                 "key of the StereoObstacle samples (default: --robot)");
+  app.add_option("--emergency-stop", safety.emergency_stop_m,
+                 "emergency-stop distance on the forward sonars, m")
+      ->capture_default_str();
+  app.add_option("--emergency-sonars", safety.emergency_sonars, "sonars the emergency stop watches")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--scan-timeout", config.scan_timeout_s,
+                 "no SonarScan for this long stops the robot, s")
+      ->capture_default_str();
+  app.add_option("--preferred-turn", preferred, "turn-hold direction before any decisive turn")
+      ->check(CLI::IsMember({"left", "right"}))
+      ->capture_default_str();
+  app.add_flag("--no-turn-hold", no_turn_hold,
+               "do not hold the turn when the rules cancel out with the front blocked");
+  CLI11_PARSE(app, argc, argv);
+
+  if (!eval.empty()) return evaluate(rules, eval);
+
+  config.use_stereo = !no_stereo;
+  hold.enabled = !no_turn_hold;
+  hold.preferred_direction = preferred == "left" ? +1 : -1;
+  return pmesh::run_service("fuzzy-controller", common, [&](pmesh::ServiceContext& ctx) {
+    pmesh::fuzzy::FuzzyControllerService service(ctx, config,
+                                                 pmesh::fuzzy::FuzzyEngine::from_file(rules));
+    return service.run();
+  });
+}

@@ -1,0 +1,32 @@
+// The controller core's own copies of what it reads from the mesh: one sonar scan and the latest
+// stereo result, in SI units, with their timestamps. The DDS adapter fills them from SonarScan
+// and StereoObstacle samples; tests build them directly.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace pmesh::fuzzy {
+
+struct SonarRange {
+  int index = 0;       // transducer number (ARCOS numbering, 0..7 on the front ring)
+  double range_m = 0;  // latest range; max range when there was no echo
+  bool echo = false;   // false: nothing in range
+  double age_s = 0;    // age of the reading at the scan's stamp
+};
+
+struct SonarSnapshot {
+  uint64_t seq = 0;
+  int64_t stamp_ns = 0;  // source timestamp of the scan
+  double max_range_m = 5.0;
+  std::vector<SonarRange> readings;
+};
+
+struct StereoSnapshot {
+  uint64_t seq = 0;
+  int64_t stamp_ns = 0;   // exposure time of the frame the result is for
+  bool obstacle = false;  // false: nothing in range ahead
+  double front_distance_m = 0;
+};
+
+}  // namespace pmesh::fuzzy

@@ -1,0 +1,132 @@
+// One control step end to end without DDS: fusion, engine, safety, turn hold.
+#include "services/fuzzy_controller/controller_core.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_scans.h"
+
+namespace pmesh::fuzzy {
+namespace {
+
+using testing::clear_scan;
+using testing::kNow;
+using testing::scan;
+using testing::stereo;
+
+ControllerCore make_core(ControllerConfig config = {}) {
+  return ControllerCore(FuzzyEngine::from_file(PMESH_FUZZY_DEFAULT_RULES), config);
+}
+
+TEST(ControllerCore, ClearSonarOnlyCruisesInDegradedMode) {
+  ControllerCore core = make_core();
+  const Decision d = core.step(clear_scan(), std::nullopt, kNow);
+  EXPECT_EQ(d.mode, Mode::Degraded);
+  EXPECT_NEAR(d.left_mps, 0.35, 0.001);
+  EXPECT_NEAR(d.right_mps, 0.35, 0.001);
+  EXPECT_EQ(d.sonar_seq, 7u);
+  EXPECT_EQ(d.rules.size(), 27u);
+  EXPECT_GE(d.inference_time_s, 0.0);
+  EXPECT_EQ(d.inputs.front.source, Source::Sonar);
+}
+
+TEST(ControllerCore, FreshStereoMakesItNormal) {
+  ControllerCore core = make_core();
+  const Decision d = core.step(clear_scan(), stereo(2.5), kNow);
+  EXPECT_EQ(d.mode, Mode::Normal);
+  EXPECT_EQ(d.stereo_seq, 42u);
+  EXPECT_EQ(d.inputs.front.source, Source::Stereo);
+}
+
+TEST(ControllerCore, StereoObstacleAheadSlowsItDown) {
+  ControllerCore core = make_core();
+  const Decision d = core.step(clear_scan(), stereo(1.0), kNow);
+  EXPECT_LT(d.left_mps + d.right_mps, 0.5);
+}
+
+TEST(ControllerCore, AllStaleStops) {
+  ControllerCore core = make_core();
+  const Decision d = core.step(scan({1, 1, 1, 1, 1, 1, 1, 1}, 5.0), std::nullopt, kNow);
+  EXPECT_EQ(d.mode, Mode::Stopped);
+  EXPECT_EQ(d.left_mps, 0.0);
+  EXPECT_EQ(d.right_mps, 0.0);
+  EXPECT_NE(d.reason.find("all inputs stale"), std::string::npos) << d.reason;
+  EXPECT_TRUE(d.rules.empty());
+}
+
+TEST(ControllerCore, RejectedScanStopsAndSaysWhich) {
+  ControllerCore core = make_core();
+  SonarSnapshot s = clear_scan();
+  s.readings[6].range_m = NAN;
+  const Decision d = core.step(s, std::nullopt, kNow);
+  EXPECT_EQ(d.mode, Mode::Stopped);
+  EXPECT_EQ(d.left_mps, 0.0);
+  EXPECT_EQ(d.right_mps, 0.0);
+  EXPECT_NE(d.reason.find("sonar 6"), std::string::npos) << d.reason;
+}
+
+TEST(ControllerCore, EmergencyStopOverridesTheFuzzyOutput) {
+  ControllerCore core = make_core();
+  const Decision d = core.step(scan({5, 5, 5, 0.2, 5, 5, 5, 5}), std::nullopt, kNow);
+  EXPECT_EQ(d.mode, Mode::Emergency);
+  EXPECT_EQ(d.left_mps, 0.0);
+  EXPECT_EQ(d.right_mps, 0.0);
+  EXPECT_NE(d.fuzzy_left_mps, 0.0);  // the engine wanted to turn in place
+  EXPECT_NE(d.reason.find("sonar 3"), std::string::npos) << d.reason;
+}
+
+TEST(ControllerCore, EmergencyStopAlsoWhenStereoFeedsTheFront) {
+  ControllerCore core = make_core();
+  const Decision d = core.step(scan({5, 5, 0.22, 5, 5, 5, 5, 5}), stereo(2.0), kNow);
+  EXPECT_EQ(d.mode, Mode::Emergency);
+  EXPECT_EQ(d.left_mps, 0.0);
+}
+
+TEST(ControllerCore, TurnHoldMakesABlendedDeadEndDecisive) {
+  // Both sides equal and half open: the rules nearly cancel; the hold turns left (the preferred
+  // way).
+  ControllerCore core = make_core();
+  const Decision d = core.step(scan({1.0, 1.0, 0.4, 0.4, 0.4, 0.4, 1.0, 1.0}), std::nullopt, kNow);
+  EXPECT_LT(std::abs(d.fuzzy_right_mps - d.fuzzy_left_mps) / 2,
+            core.config().turn_hold.min_turn_mps);
+  EXPECT_DOUBLE_EQ(d.left_mps, -0.2);
+  EXPECT_DOUBLE_EQ(d.right_mps, 0.2);
+  EXPECT_NE(d.reason.find("holding the left turn"), std::string::npos) << d.reason;
+}
+
+TEST(ControllerCore, TurnHoldKeepsTheLastDecisiveDirection) {
+  ControllerCore core = make_core();
+  // A decisive right turn in place: the left is blocked.
+  Decision d = core.step(scan({0.3, 0.3, 0.4, 0.4, 0.4, 0.4, 3, 3}), std::nullopt, kNow);
+  ASSERT_GT(d.left_mps, d.right_mps);
+  // Then the undecided dead end: it keeps turning right instead of flipping to the preferred left.
+  for (int i = 0; i < 5; ++i) {
+    d = core.step(scan({1.0, 1.0, 0.4, 0.4, 0.4, 0.4, 1.0, 1.0}), std::nullopt, kNow);
+    EXPECT_DOUBLE_EQ(d.left_mps, 0.2);
+    EXPECT_DOUBLE_EQ(d.right_mps, -0.2);
+  }
+}
+
+TEST(ControllerCore, TurnHoldCanBeDisabledAndNeverActsWhenTheFrontIsOpen) {
+  ControllerConfig config;
+  config.turn_hold.enabled = false;
+  ControllerCore off = make_core(config);
+  Decision d = off.step(scan({1.0, 1.0, 0.4, 0.4, 0.4, 0.4, 1.0, 1.0}), std::nullopt, kNow);
+  EXPECT_DOUBLE_EQ(d.left_mps, d.fuzzy_left_mps);
+  ControllerCore on = make_core();
+  d = on.step(scan({0.86, 0.86, 3, 3, 3, 3, 0.86, 0.86}), std::nullopt, kNow);
+  EXPECT_DOUBLE_EQ(d.left_mps, d.fuzzy_left_mps);
+  EXPECT_DOUBLE_EQ(d.right_mps, d.fuzzy_right_mps);
+}
+
+TEST(ControllerCore, StopHasZeroWheelsAndTheReason) {
+  const Decision d = ControllerCore::stop("shutting down");
+  EXPECT_EQ(d.mode, Mode::Stopped);
+  EXPECT_EQ(d.left_mps, 0.0);
+  EXPECT_EQ(d.right_mps, 0.0);
+  EXPECT_EQ(d.reason, "shutting down");
+}
+
+}  // namespace
+}  // namespace pmesh::fuzzy
