@@ -1,0 +1,36 @@
+# services/stereo_depth: the published stereo obstacle detector.
+#   pmesh_stereo      the method as a plain library (no DDS): calibration file, rectifier,
+#                     contours, window matcher, triangulation, front distance, pipeline,
+#                     synthetic scenes for tests
+#   stereo-calibrate  chessboard pairs -> one OpenCV YAML calibration
+#   stereo-depth      the DDS service: StereoFrame (or files, or cameras) -> StereoObstacle
+#   stereo-accuracy   accuracy figures on Middlebury's Aloe and on synthetic scenes
+add_library(pmesh_stereo STATIC
+  chessboard_calibrator.cc
+  contour_extractor.cc
+  debug_images.cc
+  disparity_accuracy.cc
+  front_distance_estimator.cc
+  rectifier.cc
+  stereo_calibration.cc
+  stereo_pipeline.cc
+  synthetic_scene.cc
+  triangulator.cc
+  window_matcher.cc)
+target_include_directories(pmesh_stereo PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pmesh_stereo PUBLIC ${OpenCV_LIBS})
+# The matcher's inner loop wants full optimisation even in other build types; portable flags only.
+target_compile_options(pmesh_stereo PRIVATE -O3)
+
+add_executable(stereo-calibrate stereo_calibrate_main.cc)
+target_link_libraries(stereo-calibrate PRIVATE pmesh_stereo CLI11::CLI11)
+
+add_executable(stereo-accuracy stereo_accuracy_main.cc)
+target_link_libraries(stereo-accuracy PRIVATE pmesh_stereo CLI11::CLI11)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stereo_depth_main.cc)
+  add_library(pmesh_stereo_service STATIC stereo_depth_service.cc frame_source.cc)
+  target_link_libraries(pmesh_stereo_service PUBLIC pmesh_stereo pmesh_service spdlog::spdlog)
+  add_executable(stereo-depth stereo_depth_main.cc)
+  target_link_libraries(stereo-depth PRIVATE pmesh_stereo_service CLI11::CLI11)
+endif()

@@ -1,0 +1,80 @@
+#include "services/stereo_depth/front_distance_estimator.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace pmesh::stereo {
+namespace {
+
+float median(std::vector<float>& v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+}  // namespace
+
+FrontDistanceEstimator::FrontDistanceEstimator(FrontRegion region, Triangulator triangulator)
+    : region_(region), triangulator_(triangulator) {
+  if (region_.roi_left < 0 || region_.roi_right > 1 || region_.roi_left >= region_.roi_right ||
+      region_.roi_top < 0 || region_.roi_bottom > 1 || region_.roi_top >= region_.roi_bottom) {
+    throw std::invalid_argument(
+        "front region ROI must be fractions with left < right, top < bottom");
+  }
+  if (region_.min_cluster < 1) throw std::invalid_argument("front region min_cluster must be >= 1");
+}
+
+FrontDistance FrontDistanceEstimator::estimate(const std::vector<Match>& matches,
+                                               cv::Size image_size,
+                                               std::vector<cv::Point3f>* points) {
+  const float x0 = static_cast<float>(region_.roi_left * image_size.width);
+  const float x1 = static_cast<float>(region_.roi_right * image_size.width);
+  const float y0 = static_cast<float>(region_.roi_top * image_size.height);
+  const float y1 = static_cast<float>(region_.roi_bottom * image_size.height);
+  candidates_.clear();
+  for (const Match& m : matches) {
+    if (m.disparity <= 0) continue;  // at infinity or behind: not an obstacle
+    if (m.x < x0 || m.x >= x1 || m.y < y0 || m.y >= y1) continue;
+    const cv::Point3f p =
+        triangulator_.robot_point(static_cast<float>(m.x), static_cast<float>(m.y), m.disparity);
+    if (p.x < region_.min_forward_m || p.x > region_.max_forward_m) continue;
+    if (std::abs(p.y) > region_.half_width_m) continue;
+    if (p.z < region_.min_height_m || p.z > region_.max_height_m) continue;
+    candidates_.push_back({m.disparity, p});
+  }
+  std::sort(candidates_.begin(), candidates_.end(),
+            [](const Candidate& a, const Candidate& b) { return a.disparity > b.disparity; });
+  if (points != nullptr) {
+    points->clear();
+    for (const Candidate& c : candidates_)
+      points->push_back(c.robot);
+  }
+  FrontDistance out;
+  out.candidates = static_cast<int>(candidates_.size());
+  // Sorted by disparity, nearest first: the first point with enough company below it wins.
+  const std::size_t need = static_cast<std::size_t>(region_.min_cluster);
+  std::size_t end = 0;
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    const float d = candidates_[i].disparity;
+    const float tol = static_cast<float>(
+        std::max(region_.cluster_tolerance_px, region_.cluster_tolerance_rel * d));
+    end = std::max(end, i);
+    while (end < candidates_.size() && candidates_[end].disparity >= d - tol)
+      ++end;
+    if (end - i < need) continue;
+    scratch_.clear();
+    for (std::size_t k = i; k < end; ++k)
+      scratch_.push_back(candidates_[k].robot.x);
+    out.distance_m = median(scratch_);
+    scratch_.clear();
+    for (std::size_t k = i; k < end; ++k)
+      scratch_.push_back(candidates_[k].disparity);
+    out.disparity_px = median(scratch_);
+    out.cluster_size = static_cast<int>(end - i);
+    out.obstacle = true;
+    break;
+  }
+  return out;
+}
+
+}  // namespace pmesh::stereo

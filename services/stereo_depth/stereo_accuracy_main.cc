@@ -1,0 +1,135 @@
+// stereo-accuracy: the accuracy figures of the matcher options on Middlebury's Aloe pair (beside
+// StereoBM and StereoSGBM on the same contour pixels), and the front-distance error on synthetic
+// box scenes at 0.5 to 3 m.
+#include <CLI/CLI.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "services/stereo_depth/disparity_accuracy.h"
+#include "services/stereo_depth/stereo_pipeline.h"
+#include "services/stereo_depth/synthetic_scene.h"
+
+namespace {
+
+using namespace pmesh::stereo;
+
+struct Mode {
+  const char* name;
+  bool zero_mean, subpixel, lr_check, coarse_to_fine;
+  double max_edge_slope = 0;
+};
+
+const Mode kModes[] = {
+    {"published (raw cosine)", false, false, false, false},
+    {"zero-mean (NCC)", true, false, false, false},
+    {"NCC + subpixel", true, true, false, false},
+    {"NCC + subpixel + LR check", true, true, true, false},
+    {"NCC + subpixel + LR + coarse-to-fine", true, true, true, true},
+    {"NCC + coarse-to-fine", true, false, false, true},
+    {"NCC + subpixel + LR + no horizontal edges", true, true, true, false, 2.0},
+    {"best: NCC+sub+LR+c2f+no horiz. edges", true, true, true, true, 2.0},
+};
+
+void print(const char* name, const AccuracyFigures& f) {
+  std::printf(
+      "  %-40s pixels %6zu  matched %6zu (%5.1f%%)  within 1 px %5.1f%%  mean error %.2f px\n",
+      name, f.pixels, f.matched, 100 * f.matched_share(), 100 * f.within_share(), f.mean_abs_error);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"stereo-accuracy: accuracy of the stereo matcher on Aloe and synthetic scenes"};
+  std::string data = "/usr/share/doc/opencv-doc/examples/data";
+  int width = 640;
+  int max_disparity = 127;
+  app.add_option("--data-dir", data, "folder with aloeL.jpg, aloeR.jpg, aloeGT.png")
+      ->capture_default_str();
+  app.add_option("--width", width, "width the Aloe pair is scaled to")->capture_default_str();
+  app.add_option("--max-disparity", max_disparity, "largest disparity searched")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const MiddleburyPair aloe =
+        load_middlebury(data + "/aloeL.jpg", data + "/aloeR.jpg", data + "/aloeGT.png", width);
+    std::printf("Aloe at %dx%d (scale %.4f), disparities 0..%d\n", aloe.left.cols, aloe.left.rows,
+                aloe.scale, max_disparity);
+    const StereoCalibration identity = StereoCalibration::rectified(
+        aloe.left.size(), 500, 0.1, aloe.left.cols / 2.0, aloe.left.rows / 2.0);
+    // Dense matchers once; each mode is compared with them on its own contour pixels.
+    const int num = ((max_disparity + 1 + 15) / 16) * 16;
+    cv::Mat d16;
+    auto bm = cv::StereoBM::create(num, 15);
+    bm->compute(aloe.left, aloe.right, d16);
+    const cv::Mat bm_disp = dense_to_float(d16);
+    auto sgbm = cv::StereoSGBM::create(0, num, 5, 8 * 25, 32 * 25, 1, 0, 10, 100, 2,
+                                       cv::StereoSGBM::MODE_SGBM);
+    sgbm->compute(aloe.left, aloe.right, d16);
+    const cv::Mat sgbm_disp = dense_to_float(d16);
+    for (const Mode& mode : kModes) {
+      PipelineOptions o;
+      o.matcher.max_disparity = max_disparity;
+      o.matcher.zero_mean = mode.zero_mean;
+      o.matcher.subpixel = mode.subpixel;
+      o.matcher.lr_check = mode.lr_check;
+      o.matcher.coarse_to_fine = mode.coarse_to_fine;
+      o.contours.max_edge_slope = mode.max_edge_slope;
+      StereoPipeline pipeline(identity, o);
+      const StereoResult& r = pipeline.process(aloe.left, aloe.right);
+      std::printf("%s\n", mode.name);
+      print("contour matcher", evaluate_matches(r.matches, r.contour_pixels, aloe.truth));
+      print("StereoBM (15x15), same contour pixels",
+            evaluate_dense(bm_disp, r.contour_pixels, aloe.truth));
+      print("StereoSGBM (5x5), same contour pixels",
+            evaluate_dense(sgbm_disp, r.contour_pixels, aloe.truth));
+      std::vector<cv::Point> matched;
+      for (const Match& m : r.matches)
+        matched.emplace_back(m.x, m.y);
+      print("StereoBM on the matched pixels only", evaluate_dense(bm_disp, matched, aloe.truth));
+      print("StereoSGBM on the matched pixels only",
+            evaluate_dense(sgbm_disp, matched, aloe.truth));
+    }
+
+    std::printf(
+        "\nFront distance on synthetic box scenes (f 400 px, baseline 0.12 m, 640x480, "
+        "wall at 6 m, camera 0.4 m high, 0.1 m forward):\n");
+    for (const Mode& mode : kModes) {
+      std::printf("  %-40s", mode.name);
+      double worst = 0;
+      for (double distance : {0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0}) {
+        SyntheticScene scene;
+        PipelineOptions o;
+        o.matcher.zero_mean = mode.zero_mean;
+        o.matcher.subpixel = mode.subpixel;
+        o.matcher.lr_check = mode.lr_check;
+        o.matcher.coarse_to_fine = mode.coarse_to_fine;
+        o.contours.max_edge_slope = mode.max_edge_slope;
+        const double z = distance - o.mount.forward_m;
+        // A box 0.5 m wide standing on the floor, 0.5 m tall (camera y points down).
+        scene.boxes.push_back({-0.25, 0.25, o.mount.height_m - 0.5, o.mount.height_m, z});
+        const SyntheticPair pair = render_scene(scene);
+        StereoPipeline pipeline(pair.calibration, o);
+        const StereoResult& r = pipeline.process(pair.left, pair.right);
+        if (!r.front.obstacle) {
+          std::printf(" %.2fm: none", distance);
+          worst = 1e9;
+          continue;
+        }
+        const double err = (r.front.distance_m - distance) / distance;
+        worst = std::max(worst, std::abs(err));
+        std::printf(" %.2fm:%+.1f%%", distance, 100 * err);
+      }
+      std::printf("  (worst %.1f%%)\n", 100 * worst);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "stereo-accuracy: %s\n", e.what());
+    return 1;
+  }
+}

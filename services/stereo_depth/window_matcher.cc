@@ -1,0 +1,394 @@
+#include "services/stereo_depth/window_matcher.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "services/stereo_depth/internal/correlate.h"
+
+namespace pmesh::stereo {
+namespace {
+
+constexpr int kPad = 64;  // extra zero columns right of each float image (see correlate_row)
+
+int round_up8(int k) {
+  return (k + 7) & ~7;
+}
+
+}  // namespace
+
+// One image prepared for matching: a float copy with padded rows, and the inverse norm of the
+// window around every pixel (0 where the window is flat).
+struct WindowMatcher::Level {
+  int n = 0;
+  int h = 0;
+  int width = 0;
+  int height = 0;
+  bool zero_mean = false;
+  cv::Mat padded;    // CV_32F, height x (width + kPad)
+  cv::Mat inv_norm;  // CV_32F, height x width
+  cv::Mat sum, sqsum, tmp;
+  cv::Mat flat_mask;
+
+  const float* row(int y) const { return padded.ptr<float>(y); }
+  std::size_t stride() const { return padded.step1(); }
+  // Smallest squared norm that is not "flat": a standard deviation of half a gray level for
+  // zero-mean windows, anything but black for raw ones.
+  float min_norm2() const { return zero_mean ? 0.25f * n * n : 1e-3f; }
+
+  void prepare(const cv::Mat& gray, int window, bool zm, bool with_norms) {
+    n = window;
+    h = window / 2;
+    zero_mean = zm;
+    width = gray.cols;
+    height = gray.rows;
+    if (padded.rows != height || padded.cols != width + kPad) {
+      padded.create(height, width + kPad, CV_32F);
+      padded.colRange(width, width + kPad).setTo(0);
+    }
+    cv::Mat roi = padded.colRange(0, width);
+    gray.convertTo(roi, CV_32F);
+    if (!with_norms) return;
+    // Unnormalised box sums over 8-bit input are exact integer sums.
+    cv::boxFilter(gray, sum, CV_32F, cv::Size(n, n), cv::Point(-1, -1), false,
+                  cv::BORDER_REPLICATE);
+    cv::sqrBoxFilter(gray, sqsum, CV_32F, cv::Size(n, n), cv::Point(-1, -1), false,
+                     cv::BORDER_REPLICATE);
+    if (zero_mean) {
+      cv::multiply(sum, sum, tmp, 1.0 / (n * n));
+      cv::subtract(sqsum, tmp, sqsum);
+    }
+    cv::compare(sqsum, min_norm2(), flat_mask, cv::CMP_LT);
+    cv::max(sqsum, min_norm2(), sqsum);
+    cv::sqrt(sqsum, sqsum);
+    cv::divide(1.0, sqsum, inv_norm);
+    inv_norm.setTo(0, flat_mask);
+  }
+
+  // Copies the window around (x, y) into w; returns its squared norm (after the mean is removed
+  // when zero_mean).
+  float extract(int x, int y, float* w) const {
+    float s = 0;
+    for (int r = 0; r < n; ++r) {
+      const float* p = row(y - h + r) + x - h;
+      for (int c = 0; c < n; ++c) {
+        w[r * n + c] = p[c];
+        s += p[c];
+      }
+    }
+    const int nn = n * n;
+    if (zero_mean) {
+      const float mean = s / nn;
+      for (int i = 0; i < nn; ++i)
+        w[i] -= mean;
+    }
+    float norm2 = 0;
+    for (int i = 0; i < nn; ++i)
+      norm2 += w[i] * w[i];
+    return norm2;
+  }
+
+  // scores[k] = cosine of w (inverse norm inv1) with the window at (j0 + k, y), k < count.
+  void scores(const float* w, float inv1, int y, int j0, int count, float* out) const {
+    internal::correlate_row(w, n, row(y - h) + (j0 - h), stride(), count, out);
+    const float* in = inv_norm.ptr<float>(y) + j0;
+    for (int k = 0; k < count; ++k)
+      out[k] *= inv1 * in[k];
+  }
+};
+
+// Per coarse pixel, the best few coarse disparities, valid for the frame in `stamp`.
+struct WindowMatcher::CoarseCache {
+  int width = 0;
+  int height = 0;
+  int slots = 0;
+  std::vector<uint32_t> stamp;
+  std::vector<uint8_t> count;
+  std::vector<int16_t> candidates;
+
+  void resize(int w, int h, int m) {
+    if (w == width && h == height && m == slots) return;
+    width = w;
+    height = h;
+    slots = m;
+    stamp.assign(static_cast<std::size_t>(w) * h, 0);
+    count.assign(static_cast<std::size_t>(w) * h, 0);
+    candidates.assign(static_cast<std::size_t>(w) * h * m, 0);
+  }
+};
+
+WindowMatcher::WindowMatcher(MatcherOptions options) : options_(options), levels_(4), caches_(2) {
+  if (options_.window < 3 || options_.window % 2 == 0) {
+    throw std::invalid_argument("matching window must be odd and at least 3");
+  }
+  if (options_.min_disparity < 0 || options_.max_disparity < options_.min_disparity) {
+    throw std::invalid_argument("disparity range must satisfy 0 <= min <= max");
+  }
+  if (options_.threshold < -1 || options_.threshold > 1) {
+    throw std::invalid_argument("cosine threshold must lie in [-1, 1]");
+  }
+  if (options_.coarse_candidates < 1 || options_.coarse_candidates > 16) {
+    throw std::invalid_argument("coarse candidates must be between 1 and 16");
+  }
+  if (options_.fine_radius < 1) throw std::invalid_argument("fine radius must be at least 1");
+  window_.resize(static_cast<std::size_t>(options_.window) * options_.window);
+  scores_.resize(static_cast<std::size_t>(round_up8(options_.max_disparity + 1) + 16));
+}
+
+WindowMatcher::~WindowMatcher() = default;
+
+void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
+  if (left.type() != CV_8UC1 || right.type() != CV_8UC1) {
+    throw std::invalid_argument("matcher needs 8-bit gray images");
+  }
+  if (left.size() != right.size()) throw std::invalid_argument("matcher images differ in size");
+  const int n = options_.window;
+  if (left.cols < n + 1 || left.rows < n + 1)
+    throw std::invalid_argument("image smaller than the window");
+  ++frame_;
+  if (frame_ == 0) ++frame_;  // 0 marks "never" in the caches
+  const bool lr = options_.lr_check;
+  levels_[0].prepare(left, n, options_.zero_mean, lr);
+  levels_[1].prepare(right, n, options_.zero_mean, true);
+  if (options_.coarse_to_fine) {
+    const int nc = (n / 2) | 1;
+    cv::Mat half_left, half_right;
+    cv::pyrDown(left, half_left);
+    cv::pyrDown(right, half_right);
+    levels_[2].prepare(half_left, nc, options_.zero_mean, lr);
+    levels_[3].prepare(half_right, nc, options_.zero_mean, true);
+    for (auto& cache : caches_)
+      cache.resize(half_left.cols, half_left.rows, options_.coarse_candidates);
+    window_.resize(std::max<std::size_t>(window_.size(), static_cast<std::size_t>(nc) * nc));
+  }
+}
+
+void WindowMatcher::coarse_candidates(const Level& source, const Level& target, CoarseCache& cache,
+                                      int x, int y, bool forward, const int*& candidates,
+                                      int& count) {
+  thread_local int out[16];
+  candidates = out;
+  count = 0;
+  const int xc = x / 2;
+  const int yc = y / 2;
+  const int h = source.h;
+  if (xc < h || yc < h || xc >= source.width - h || yc >= source.height - h) return;
+  const std::size_t idx = static_cast<std::size_t>(yc) * cache.width + xc;
+  const int16_t* stored = &cache.candidates[idx * cache.slots];
+  if (cache.stamp[idx] == frame_) {
+    count = cache.count[idx];
+    for (int i = 0; i < count; ++i)
+      out[i] = stored[i];
+    return;
+  }
+  cache.stamp[idx] = frame_;
+  cache.count[idx] = 0;
+  const float norm2 = source.extract(xc, yc, window_.data());
+  if (norm2 < source.min_norm2()) return;
+  const int dlo = options_.min_disparity / 2;
+  const int dhi = (options_.max_disparity + 1) / 2;
+  int jlo = forward ? xc - dhi : xc + dlo;
+  int jhi = forward ? xc - dlo : xc + dhi;
+  jlo = std::max(jlo, h);
+  jhi = std::min(jhi, target.width - 1 - h);
+  if (jhi < jlo) return;
+  const int k_count = jhi - jlo + 1;
+  float* s = scores_.data();
+  target.scores(window_.data(), 1.0f / std::sqrt(norm2), yc, jlo, k_count, s);
+  // The best local maxima of the coarse scores.
+  const int slots = cache.slots;
+  float best[16];
+  int n = 0;
+  for (int k = 0; k < k_count; ++k) {
+    const bool peak = (k == 0 || s[k] >= s[k - 1]) && (k == k_count - 1 || s[k] > s[k + 1]);
+    if (!peak) continue;
+    int pos = n < slots ? n++ : slots;
+    if (pos == slots) {
+      if (s[k] <= best[slots - 1]) continue;
+      pos = slots - 1;
+    }
+    while (pos > 0 && best[pos - 1] < s[k]) {
+      best[pos] = best[pos - 1];
+      out[pos] = out[pos - 1];
+      --pos;
+    }
+    best[pos] = s[k];
+    const int j = jlo + k;
+    out[pos] = forward ? xc - j : j - xc;
+  }
+  count = n;
+  int16_t* dst = &cache.candidates[idx * cache.slots];
+  for (int i = 0; i < n; ++i)
+    dst[i] = static_cast<int16_t>(out[i]);
+  cache.count[idx] = static_cast<uint8_t>(n);
+}
+
+bool WindowMatcher::search(const Level& source, const Level& target, const Level* coarse_source,
+                           const Level* coarse_target, CoarseCache* cache, int x, int y,
+                           bool forward, float& disparity, int& integer_disparity, float& score) {
+  const int h = source.h;
+  score = -2;
+  const float norm2_probe = 0;
+  (void)norm2_probe;
+  const int* coarse = nullptr;
+  int coarse_count = 0;
+  if (coarse_source != nullptr) {
+    coarse_candidates(*coarse_source, *coarse_target, *cache, x, y, forward, coarse, coarse_count);
+  }
+  // The window is extracted after the coarse search, which uses the same scratch buffer.
+  const float norm2 = source.extract(x, y, window_.data());
+  if (norm2 < source.min_norm2()) return false;
+  const float inv1 = 1.0f / std::sqrt(norm2);
+  const int dmin = options_.min_disparity;
+  const int dmax = options_.max_disparity;
+  float* s = scores_.data();
+  int best_j = -1;
+  float best = -2, before = -2, after = -2;
+  bool have_neighbours = false;
+
+  auto scan = [&](int dlo, int dhi) {
+    int jlo = forward ? x - dhi : x + dlo;
+    int jhi = forward ? x - dlo : x + dhi;
+    jlo = std::max(jlo, h);
+    jhi = std::min(jhi, target.width - 1 - h);
+    if (jhi < jlo) return;
+    const int k_count = jhi - jlo + 1;
+    target.scores(window_.data(), inv1, y, jlo, k_count, s);
+    for (int k = 0; k < k_count; ++k) {
+      if (s[k] > best) {
+        best = s[k];
+        best_j = jlo + k;
+        have_neighbours = k > 0 && k < k_count - 1;
+        if (have_neighbours) {
+          before = s[k - 1];
+          after = s[k + 1];
+        }
+      }
+    }
+  };
+
+  if (coarse_count > 0) {
+    const int r = options_.fine_radius;
+    for (int i = 0; i < coarse_count; ++i) {
+      scan(std::max(dmin, 2 * coarse[i] - r), std::min(dmax, 2 * coarse[i] + r));
+    }
+  } else {
+    scan(dmin, dmax);
+  }
+  if (best_j < 0) return false;
+  score = best;
+  integer_disparity = forward ? x - best_j : best_j - x;
+  float j = static_cast<float>(best_j);
+  if (options_.subpixel && have_neighbours) {
+    const float denom = before - 2 * best + after;
+    if (denom < 0) j += std::clamp(0.5f * (before - after) / denom, -0.5f, 0.5f);
+  }
+  disparity = forward ? static_cast<float>(x) - j : j - static_cast<float>(x);
+  return true;
+}
+
+WindowMatcher::Outcome WindowMatcher::match_pixel(cv::Point p, Match& out) {
+  const Level& left = levels_[0];
+  const int h = left.h;
+  if (p.x < h || p.y < h || p.x >= left.width - h || p.y >= left.height - h)
+    return Outcome::kOutside;
+  const bool c2f = options_.coarse_to_fine;
+  float d = 0, score = 0;
+  int di = 0;
+  if (!search(left, levels_[1], c2f ? &levels_[2] : nullptr, c2f ? &levels_[3] : nullptr,
+              &caches_[0], p.x, p.y, true, d, di, score)) {
+    return score <= -2 ? Outcome::kFlat : Outcome::kBelowThreshold;
+  }
+  if (score < options_.threshold) return Outcome::kBelowThreshold;
+  if (options_.lr_check) {
+    float d_back = 0, s_back = 0;
+    int di_back = 0;
+    const int xr = p.x - di;
+    if (!search(levels_[1], left, c2f ? &levels_[3] : nullptr, c2f ? &levels_[2] : nullptr,
+                &caches_[1], xr, p.y, false, d_back, di_back, s_back) ||
+        std::abs(di_back - di) > options_.lr_tolerance) {
+      return Outcome::kLrRejected;
+    }
+  }
+  out = Match{p.x, p.y, d, score};
+  return Outcome::kMatched;
+}
+
+void WindowMatcher::match(const std::vector<cv::Point>& pixels, std::vector<Match>& out,
+                          MatchStats* stats) {
+  if (levels_[0].padded.empty()) throw std::logic_error("WindowMatcher::match before set_images");
+  out.clear();
+  MatchStats local;
+  for (const cv::Point& p : pixels) {
+    Match m;
+    const Outcome o = match_pixel(p, m);
+    if (o == Outcome::kOutside) continue;
+    ++local.searched;
+    switch (o) {
+      case Outcome::kMatched:
+        ++local.matched;
+        out.push_back(m);
+        break;
+      case Outcome::kFlat:
+        ++local.flat;
+        break;
+      case Outcome::kBelowThreshold:
+        ++local.below_threshold;
+        break;
+      case Outcome::kLrRejected:
+        ++local.lr_rejected;
+        break;
+      case Outcome::kOutside:
+        break;
+    }
+  }
+  if (stats != nullptr) *stats = local;
+}
+
+std::optional<Match> WindowMatcher::match_one(cv::Point left_pixel) {
+  if (levels_[0].padded.empty())
+    throw std::logic_error("WindowMatcher::match_one before set_images");
+  Match m;
+  if (match_pixel(left_pixel, m) == Outcome::kMatched) return m;
+  return std::nullopt;
+}
+
+float WindowMatcher::similarity(cv::Point p, int disparity) const {
+  // Straight from the definition, independent of the fast path, so tests can compare the two.
+  const Level& l = levels_[0];
+  const Level& r = levels_[1];
+  const int h = l.h;
+  const int n = l.n;
+  const int xr = p.x - disparity;
+  if (p.x < h || p.y < h || p.x >= l.width - h || p.y >= l.height - h || xr < h ||
+      xr >= r.width - h) {
+    throw std::out_of_range("window outside the image");
+  }
+  double ml = 0, mr = 0;
+  if (options_.zero_mean) {
+    for (int dy = -h; dy <= h; ++dy) {
+      for (int dx = -h; dx <= h; ++dx) {
+        ml += l.row(p.y + dy)[p.x + dx];
+        mr += r.row(p.y + dy)[xr + dx];
+      }
+    }
+    ml /= n * n;
+    mr /= n * n;
+  }
+  double dot = 0, nl = 0, nr = 0;
+  for (int dy = -h; dy <= h; ++dy) {
+    for (int dx = -h; dx <= h; ++dx) {
+      const double a = l.row(p.y + dy)[p.x + dx] - ml;
+      const double b = r.row(p.y + dy)[xr + dx] - mr;
+      dot += a * b;
+      nl += a * a;
+      nr += b * b;
+    }
+  }
+  if (nl <= 0 || nr <= 0) return 0;
+  return static_cast<float>(dot / std::sqrt(nl * nr));
+}
+
+}  // namespace pmesh::stereo

@@ -1,0 +1,100 @@
+// WindowMatcher: the published method's matcher. For each contour pixel of the left image, the
+// N x N gray window around it is a vector v1; along the same row of the right image, within a
+// disparity range, the window v2 with the largest cosine similarity v1.v2 / (|v1| |v2|) is the
+// match, and a best cosine below the threshold (0.9) means "no match".
+//
+// Options, all off by default (then it is exactly the published method):
+//   zero_mean       subtract each window's mean first (normalised cross-correlation): windows of
+//                   positive intensities otherwise all point roughly the same way;
+//   subpixel        refine the disparity by a parabola through the best cosine and its neighbours;
+//   lr_check        search back from the matched right window and keep the match only when the
+//                   left-right disparities agree;
+//   coarse_to_fine  fewer, better candidates: search a half-resolution pair first, then only
+//                   around its best few disparities at full resolution.
+// Speed: window norms come from box filters computed once per frame; the inner loop runs over
+// contiguous candidate positions of one image row (vectorisable), with no allocation per pixel.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace pmesh::stereo {
+
+struct MatcherOptions {
+  int window = 9;           // N, odd
+  int min_disparity = 0;    // pixels
+  int max_disparity = 127;  // pixels, inclusive
+  float threshold = 0.9f;   // minimum best cosine for a match
+  bool zero_mean = false;
+  bool subpixel = false;
+  bool lr_check = false;
+  float lr_tolerance = 1.0f;  // pixels
+  bool coarse_to_fine = false;
+  int coarse_candidates = 3;  // coarse disparities refined at full resolution
+  int fine_radius = 3;        // full-resolution pixels searched around each coarse candidate
+};
+
+struct Match {
+  int x = 0;  // left image pixel
+  int y = 0;
+  float disparity = 0;  // pixels, x_left - x_right
+  float score = 0;      // best cosine
+};
+
+struct MatchStats {
+  std::size_t searched = 0;         // contour pixels searched
+  std::size_t matched = 0;          // passed every test
+  std::size_t flat = 0;             // window without contrast: cosine undefined
+  std::size_t below_threshold = 0;  // best cosine under the threshold
+  std::size_t lr_rejected = 0;      // failed the left-right check
+};
+
+class WindowMatcher {
+ public:
+  explicit WindowMatcher(MatcherOptions options);
+  ~WindowMatcher();
+  WindowMatcher(const WindowMatcher&) = delete;
+  WindowMatcher& operator=(const WindowMatcher&) = delete;
+
+  // Prepares a rectified gray pair (CV_8UC1, same size) for matching.
+  void set_images(const cv::Mat& left, const cv::Mat& right);
+
+  // Matches every pixel of `pixels` (left image); appends the matches to `out` (cleared first).
+  void match(const std::vector<cv::Point>& pixels, std::vector<Match>& out,
+             MatchStats* stats = nullptr);
+
+  // The match of one left pixel, or nothing when it has none.
+  std::optional<Match> match_one(cv::Point left_pixel);
+
+  // The similarity the matcher uses between left window (x, y) and right window (x - d, y).
+  float similarity(cv::Point left_pixel, int disparity) const;
+
+  const MatcherOptions& options() const { return options_; }
+
+ private:
+  struct Level;
+  struct CoarseCache;
+  enum class Outcome { kMatched, kFlat, kBelowThreshold, kLrRejected, kOutside };
+
+  Outcome match_pixel(cv::Point p, Match& out);
+  // Best disparity of the window at (x, y) of `source`, searched in `target` (forward: right
+  // candidates at x - d; reverse: left candidates at x + d). Returns false for a flat window.
+  bool search(const Level& source, const Level& target, const Level* coarse_source,
+              const Level* coarse_target, CoarseCache* cache, int x, int y, bool forward,
+              float& disparity, int& integer_disparity, float& score);
+  void coarse_candidates(const Level& source, const Level& target, CoarseCache& cache, int x, int y,
+                         bool forward, const int*& candidates, int& count);
+
+  MatcherOptions options_;
+  std::vector<Level> levels_;        // [0] left, [1] right, [2] coarse left, [3] coarse right
+  std::vector<CoarseCache> caches_;  // forward, reverse
+  std::vector<float> window_;        // scratch: one window vector
+  std::vector<float> scores_;        // scratch: one row of candidate scores
+  uint32_t frame_ = 0;
+};
+
+}  // namespace pmesh::stereo
