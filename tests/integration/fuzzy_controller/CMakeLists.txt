@@ -1,0 +1,4 @@
+pmesh_add_integration_test(fuzzy_controller_dds_test
+  SOURCES fuzzy_controller_dds_test.cc
+  LIBS pmesh_runtime)
+add_dependencies(fuzzy_controller_dds_test fuzzy-controller)
