@@ -39,23 +39,35 @@ class Reader {
     v = static_cast<int16_t>(u);
     return true;
   }
+  // Optional trailing fields: each is read only when all its bytes remain, and once one is
+  // missing the later ones are too (they are positional).
   template <typename T>
   void optional_u8(std::optional<T>& field) {
     uint8_t v = 0;
-    if (u8(v)) field = v;
+    if (!ended_ && u8(v))
+      field = v;
+    else
+      ended_ = true;
   }
   void optional_u16(std::optional<uint16_t>& field) {
     uint16_t v = 0;
-    if (u16(v)) field = v;
+    if (!ended_ && u16(v))
+      field = v;
+    else
+      ended_ = true;
   }
   void optional_i16(std::optional<int16_t>& field) {
     int16_t v = 0;
-    if (i16(v)) field = v;
+    if (!ended_ && i16(v))
+      field = v;
+    else
+      ended_ = true;
   }
 
  private:
   std::span<const uint8_t> bytes_;
   std::size_t pos_ = 0;
+  bool ended_ = false;
 };
 
 std::optional<StandardSip> fail(std::string* error, std::string message) {

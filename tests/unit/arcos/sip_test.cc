@@ -146,6 +146,9 @@ TEST(ArcosSip, OptionalFieldsAreReadOnlyWhileBytesRemain) {
   ASSERT_TRUE(half);
   EXPECT_EQ(half->digout, 4);
   EXPECT_FALSE(half->battery_x10);
+  // The byte left over is not the next field (charge_state) either: fields are positional.
+  EXPECT_FALSE(half->charge_state);
+  EXPECT_FALSE(half->rot_vel);
 }
 
 TEST(ArcosSip, NoSonars) {
