@@ -6,6 +6,7 @@
 # for a bounded number of inputs under AddressSanitizer and UndefinedBehaviorSanitizer.
 option(PMESH_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 set(PMESH_FUZZ_RUNS 100000 CACHE STRING "Inputs per fuzzer in the arcos_fuzz test")
+
 # The source tree these files sit in (services/sip_bridge/arcos/fuzz is four levels down).
 get_filename_component(_pmesh_fuzz_root ${CMAKE_CURRENT_SOURCE_DIR}/../../../.. REALPATH)
 
@@ -13,9 +14,12 @@ if(PMESH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "PMESH_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
   endif()
+  # The codec compiled again into each fuzzer, instrumented (pmesh_arcos itself stays plain so
+  # that the programs linking it need no sanitizer runtime).
+  set(_codec ../packet.cc ../packet_parser.cc ../command.cc ../sip.cc)
   foreach(target parser sip)
-    add_executable(arcos_${target}_fuzzer ${target}_fuzz.cc)
-    target_link_libraries(arcos_${target}_fuzzer PRIVATE pmesh_arcos)
+    add_executable(arcos_${target}_fuzzer ${target}_fuzz.cc ${_codec})
+    target_include_directories(arcos_${target}_fuzzer PRIVATE ${_pmesh_fuzz_root})
     target_compile_options(arcos_${target}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(arcos_${target}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   endforeach()
