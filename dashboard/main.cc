@@ -1,0 +1,133 @@
+// pioneer-dashboard: the terminal monitor of the mesh. Thin main: flags, then the service
+// skeleton runs either the interactive ncurses loop or one --once frame.
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/null_sink.h>
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "dashboard/dashboard.h"
+#include "dashboard/mesh_adapter.h"
+#include "dashboard/mesh_model.h"
+#include "dashboard/ncurses_screen.h"
+#include "dashboard/text_screen.h"
+#include "idl/runtime/clock.h"
+#include "idl/service/service_context.h"
+
+namespace {
+
+using namespace std::chrono_literals;
+using pmesh::dashboard::Dashboard;
+
+struct Options {
+  bool once = false;
+  double once_wait_s = 2.0;
+  double refresh_hz = 4.0;
+  int width = 100;
+  int height = 40;
+  std::string log_file;
+};
+
+// On the terminal the dashboard draws on, log lines would scribble over the frame: they go to
+// --log-file, or nowhere.
+void move_logging_off_the_terminal(const std::string& log_file) {
+  auto& sinks = spdlog::default_logger()->sinks();
+  sinks.clear();
+  if (log_file.empty()) {
+    sinks.push_back(std::make_shared<spdlog::sinks::null_sink_mt>());
+  } else {
+    sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(log_file));
+  }
+}
+
+int run_once(pmesh::ServiceContext& ctx, pmesh::dashboard::MeshAdapter& adapter,
+             Dashboard& dashboard, const Options& options) {
+  // Long enough for discovery and for transient-local samples to arrive, and for a rate.
+  const auto until = std::chrono::steady_clock::now() + pmesh::from_seconds(options.once_wait_s);
+  while (std::chrono::steady_clock::now() < until && !ctx.stop_requested()) {
+    adapter.poll();
+    ctx.wait_for(50ms);
+  }
+  adapter.poll();
+  pmesh::dashboard::TextScreen screen(options.height, options.width);
+  dashboard.render(screen, pmesh::now_ns());
+  const std::string text = screen.text();
+  std::fwrite(text.data(), 1, text.size(), stdout);
+  std::fflush(stdout);
+  return 0;
+}
+
+int run_interactive(pmesh::ServiceContext& ctx, pmesh::dashboard::MeshAdapter& adapter,
+                    Dashboard& dashboard, const Options& options) {
+  pmesh::dashboard::NcursesScreen screen;
+  move_logging_off_the_terminal(options.log_file);
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(1.0 / options.refresh_hz));
+  auto next = std::chrono::steady_clock::now();
+  bool dirty = true;
+  while (!ctx.stop_requested()) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next) {
+      adapter.poll();
+      dirty = true;
+      next += period;
+      if (next < now) next = now + period;  // fell behind (suspended): do not catch up in a burst
+    }
+    if (dirty) {
+      dashboard.render(screen, pmesh::now_ns());
+      screen.flush();
+      dirty = false;
+    }
+    // Wake for the next frame, a key, or at least every quarter second to notice a stop request.
+    auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(
+        next - std::chrono::steady_clock::now());
+    wait = std::clamp(wait, 0ms, 250ms);
+    const auto key = screen.read_key(wait);
+    if (!key) continue;
+    if (*key == pmesh::dashboard::NcursesScreen::kResized) {
+      dirty = true;
+      continue;
+    }
+    const auto result = dashboard.handle_key(*key, pmesh::now_ns());
+    if (result == Dashboard::KeyResult::Quit) break;
+    if (result == Dashboard::KeyResult::Redraw) dirty = true;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  pmesh::CommonOptions common;
+  Options options;
+  CLI::App app{"pioneer-dashboard: terminal monitor of the pioneer-mesh (keys: q p r tab ?)"};
+  pmesh::add_common_options(app, common, "pioneer-dashboard");
+  app.add_flag("--once", options.once,
+               "Collect for --once-wait seconds, print one frame as plain text, exit");
+  app.add_option("--once-wait", options.once_wait_s, "Seconds --once collects before printing")
+      ->check(CLI::Range(0.0, 60.0))
+      ->capture_default_str();
+  app.add_option("--refresh", options.refresh_hz, "Frames per second on the terminal")
+      ->check(CLI::Range(0.1, 60.0))
+      ->capture_default_str();
+  app.add_option("--width", options.width, "Columns of the --once frame")
+      ->check(CLI::Range(20, 1000))
+      ->capture_default_str();
+  app.add_option("--height", options.height, "Rows of the --once frame")
+      ->check(CLI::Range(5, 1000))
+      ->capture_default_str();
+  app.add_option("--log-file", options.log_file,
+                 "Where log lines go while the terminal shows the dashboard");
+  CLI11_PARSE(app, argc, argv);
+
+  return pmesh::run_service("pioneer-dashboard", common, [&](pmesh::ServiceContext& ctx) {
+    pmesh::dashboard::MeshModel model;
+    pmesh::dashboard::MeshAdapter adapter(ctx.participant(), model);
+    Dashboard dashboard(model, common.robot, common.domain);
+    return options.once ? run_once(ctx, adapter, dashboard, options)
+                        : run_interactive(ctx, adapter, dashboard, options);
+  });
+}
