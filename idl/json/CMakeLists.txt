@@ -1,0 +1,6 @@
+# pmesh_json: every topic type to and from JSON, and the registry of topics by name.
+add_library(pmesh_json
+  base64.cc
+  topic_json.cc
+  topic_registry.cc)
+target_link_libraries(pmesh_json PUBLIC pmesh_runtime nlohmann_json::nlohmann_json)
