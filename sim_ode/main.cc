@@ -1,0 +1,144 @@
+// pioneer-sim: the ODE Pioneer 3-AT simulator, an ARCOS server like the real robot (or MobileSim)
+// and SimTruth on DDS. Thin: flags into configs, then SimRunner does the work.
+#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include "idl/service/service_context.h"
+#include "sim_ode/arcos_server/arcos_server.h"
+#include "sim_ode/sim_runner.h"
+#include "sim_ode/sim_truth_publisher.h"
+#include "sim_ode/simulation.h"
+#include "sim_ode/trajectory_plotter.h"
+#include "sim_ode/world_loader.h"
+
+namespace {
+
+// A world path as given (absolute, or relative to the working directory), else relative to the
+// source tree this program was built from.
+std::string resolve_world(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (fs::exists(path)) return path;
+  const fs::path in_source = fs::path(PMESH_SOURCE_DIR) / path;
+  if (!fs::path(path).is_absolute() && fs::exists(in_source)) return in_source.string();
+  throw std::runtime_error("world file " + path +
+                           " not found (looked in the working directory and in " +
+                           std::string(PMESH_SOURCE_DIR) + ")");
+}
+
+pmesh::sim::Pose2D parse_pose(const std::string& text) {
+  std::stringstream in(text);
+  double v[3];
+  char comma = 0;
+  if (!(in >> v[0] >> comma) || comma != ',' || !(in >> v[1] >> comma) || comma != ',' ||
+      !(in >> v[2]) || !(in >> std::ws).eof()) {
+    throw std::invalid_argument(
+        "--start-pose: expected x,y,theta (metres, metres, degrees), got '" + text + "'");
+  }
+  return {v[0], v[1], v[2] * std::numbers::pi / 180};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  pmesh::CommonOptions common;
+  common.robot = "pioneer";
+  std::string world = "sim_ode/worlds/corridor.yaml";
+  std::string speed = "1";
+  double duration = 0;
+  uint64_t seed = 1;
+  uint16_t port = 8101;
+  std::string bind = "127.0.0.1";
+  std::string pty;
+  std::string start_pose;
+  std::string png;
+  double sonar_noise = 0.005;
+  bool headless = false;
+
+  CLI::App app{
+      "pioneer-sim: ODE Pioneer 3-AT simulator serving ARCOS on TCP (like MobileSim), "
+      "publishing SimTruth on DDS. There is no GUI: it always runs headless."};
+  pmesh::add_common_options(app, common, "pioneer-sim");
+  app.add_option("--world", world, "world YAML file (relative paths also tried in the source tree)")
+      ->capture_default_str();
+  app.add_option("--speed", speed,
+                 "simulated seconds per wall second: a number (1 = real time) or 'max'")
+      ->capture_default_str();
+  app.add_option("--duration", duration,
+                 "simulated seconds to run, then exit cleanly (0: until stopped)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed,
+                 "seed for sonar noise and the solver: same seed and commands, same run")
+      ->capture_default_str();
+  app.add_option("--port", port, "ARCOS TCP port (0 picks a free one)")->capture_default_str();
+  app.add_option("--bind", bind, "ARCOS listen address")->capture_default_str();
+  app.add_option("--pty", pty, "also serve ARCOS on a pseudo-terminal, symlinked at this path");
+  app.add_option("--start-pose", start_pose,
+                 "x,y,theta start pose (m, m, degrees), overriding the world file's");
+  app.add_option("--trajectory-png", png, "write a top-down picture of the run here at exit");
+  app.add_option("--sonar-noise", sonar_noise, "sonar noise standard deviation, metres")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--headless", headless,
+               "accepted for compatibility: there is no GUI, the simulator is always headless");
+  CLI11_PARSE(app, argc, argv);
+
+  pmesh::sim::RunOptions run_options;
+  pmesh::sim::SimConfig sim_config;
+  try {
+    run_options.speed = pmesh::sim::SimPacer::parse_speed(speed);
+    if (!start_pose.empty()) sim_config.start_pose = parse_pose(start_pose);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pioneer-sim: %s\n", e.what());
+    return 2;
+  }
+  if (duration > 0) run_options.duration_s = duration;
+  sim_config.seed = seed;
+  sim_config.sonar.noise_stddev_m = sonar_noise;
+
+  return pmesh::run_service("pioneer-sim", common, [&](pmesh::ServiceContext& ctx) {
+    const std::string world_path = resolve_world(world);
+    const pmesh::sim::WorldSpec spec = pmesh::sim::load_world_file(world_path);
+    pmesh::sim::Simulation sim(spec, sim_config);
+
+    pmesh::sim::ArcosServerConfig server_config;
+    server_config.bind_address = bind;
+    server_config.port = port;
+    server_config.pty_link = pty;
+    server_config.robot_name = ctx.robot();
+    pmesh::sim::ArcosServer server(server_config, sim);
+    pmesh::sim::SimTruthPublisher truth(ctx.participant());
+
+    const auto& start = sim.start_pose();
+    spdlog::info(
+        "world {} ({}): {} boxes/walls, {} cylinders; start ({:.2f}, {:.2f}, {:.0f} deg); speed "
+        "{}; "
+        "ARCOS on {}:{}{}",
+        spec.name, world_path, spec.boxes.size(), spec.cylinders.size(), start.x, start.y,
+        start.theta * 180 / std::numbers::pi, speed, bind, server.port(),
+        server.pty_path().empty() ? "" : " and " + server.pty_path());
+    // Tests and scripts wait for this line to know the server is up (and which port it took).
+    std::printf("pioneer-sim ready: arcos %s:%u\n", bind.c_str(), server.port());
+    std::fflush(stdout);
+    ctx.set_state(pmesh_SERVICE_RUNNING, "simulating " + spec.name);
+
+    pmesh::sim::SimRunner runner(sim, &server, run_options);
+    const pmesh::sim::RunSummary summary =
+        runner.run([&](std::chrono::nanoseconds d) { return ctx.wait_for(d); },
+                   [&] { return ctx.stop_requested(); },
+                   [&](const pmesh::sim::Simulation& s) { truth.publish(s); });
+    server.poll(sim.sim_time());  // let the stop reach a client's last SIP
+    spdlog::info("{}", summary.line());
+    if (!png.empty()) {
+      pmesh::sim::write_trajectory_png(png, spec, sim.trajectory().samples(),
+                                       sim.truth().collisions());
+      spdlog::info("trajectory picture written to {}", png);
+    }
+    return 0;
+  });
+}

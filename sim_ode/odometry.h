@@ -1,0 +1,28 @@
+// Odometry: dead reckoning from the two sides' measured wheel speeds, as the robot's
+// microcontroller does from its encoders: whatever the wheels slip shows up as drift. Units are
+// the SIP's (mm, radians); the 15-bit wrap of the SIP's x and y is the codec's business, not this.
+#pragma once
+
+namespace pmesh::sim {
+
+class Odometry {
+ public:
+  // `effective_track_mm`: the differential-drive track this skid-steer robot turns like.
+  explicit Odometry(double effective_track_mm, double x_mm = 0, double y_mm = 0,
+                    double theta_rad = 0);
+
+  void integrate(double left_mm_s, double right_mm_s, double dt);
+  void reset(double x_mm = 0, double y_mm = 0, double theta_rad = 0);
+
+  double x_mm() const { return x_; }
+  double y_mm() const { return y_; }
+  double theta_rad() const { return theta_; }       // wrapped to (-pi, pi]
+  double distance_mm() const { return distance_; }  // path length since construction
+
+ private:
+  double track_mm_;
+  double x_ = 0, y_ = 0, theta_ = 0;
+  double distance_ = 0;
+};
+
+}  // namespace pmesh::sim

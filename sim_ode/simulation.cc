@@ -1,0 +1,159 @@
+#include "sim_ode/simulation.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace pmesh::sim {
+namespace {
+constexpr int kTruthEverySteps =
+    10;  // pose-based truth (clearance, distance) every 10 ms at 1 ms steps
+}
+
+Simulation::Simulation(const WorldSpec& spec, SimConfig config)
+    : config_(config),
+      start_(config.start_pose.value_or(spec.start)),
+      world_(spec, config.contact),
+      robot_(world_, start_, config.robot),
+      controller_(config.effective_track_m * 1000, config.limits),
+      odometry_(config.effective_track_m * 1000),
+      odometry_world_(config.effective_track_m * 1000, start_.x * 1000, start_.y * 1000,
+                      start_.theta),
+      sonar_([&] {
+        SonarConfig s = config.sonar;
+        s.seed = config.seed;
+        return s;
+      }()),
+      truth_(spec, config.truth),
+      trajectory_(config.trajectory_period_s),
+      motors_enabled_(config.motors_enabled_at_start) {
+  // ODE's quick-step solver shuffles constraints with its global generator: seed it so the same
+  // seed and commands give the same trajectory.
+  dRandSetSeed(static_cast<unsigned long>(config.seed));
+  truth_.on_pose(robot_.pose());
+  trajectory_.record(0, robot_.pose(), start_);
+}
+
+void Simulation::step() {
+  const double dt = std::chrono::duration<double>(config_.step).count();
+  if (motors_enabled_) targets_ = controller_.tick(dt);
+  robot_.set_wheel_targets(targets_.left_mm_s / 1000, targets_.right_mm_s / 1000, motors_enabled_);
+  world_.step(dt);
+  ++steps_;
+  const double now = sim_seconds();
+
+  left_measured_ = robot_.left_wheel_speed() * 1000;
+  right_measured_ = robot_.right_wheel_speed() * 1000;
+  odometry_.integrate(left_measured_, right_measured_, dt);
+  odometry_world_.integrate(left_measured_, right_measured_, dt);
+  left_stall_.update(motors_enabled_ ? targets_.left_mm_s : 0, left_measured_, now);
+  right_stall_.update(motors_enabled_ ? targets_.right_mm_s : 0, right_measured_, now);
+
+  truth_.on_contacts(now, world_.body_contacts(), world_.obstacle_names());
+  const Pose2D pose = robot_.pose();
+  if (steps_ % kTruthEverySteps == 0) {
+    truth_.on_pose(pose);
+    trajectory_.record(now, pose,
+                       {odometry_world_.x_mm() / 1000, odometry_world_.y_mm() / 1000,
+                        odometry_world_.theta_rad()});
+  }
+  sonar_.update(world_, pose, now);
+}
+
+void Simulation::run_for(double seconds) {
+  const auto until = sim_time() + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                      std::chrono::duration<double>(seconds));
+  while (sim_time() < until)
+    step();
+}
+
+TruthState Simulation::truth_state() const {
+  TruthState t;
+  t.time_s = sim_seconds();
+  t.pose = robot_.pose();
+  robot_.world_velocity(t.vx, t.vy);
+  t.forward_speed = robot_.forward_speed();
+  t.yaw_rate = robot_.yaw_rate();
+  t.clearance = truth_.clearance();
+  t.distance_travelled = truth_.distance_travelled();
+  t.collisions = truth_.collision_count();
+  t.in_contact = truth_.in_contact();
+  return t;
+}
+
+void Simulation::StallDetector::update(double target, double measured, double now_s) {
+  // A motor that cannot get near its set point for half a second is stalled: pushing into
+  // something, the wheels either stop or spin at what the floor's grip allows, far below target.
+  const bool blocked =
+      std::abs(target) > 50 && std::abs(target - measured) > 0.3 * std::abs(target);
+  if (!blocked) {
+    since_s = -1;
+    stalled = false;
+    return;
+  }
+  if (since_s < 0) since_s = now_s;
+  stalled = now_s - since_s >= 0.5;
+}
+
+void Simulation::enable_motors(bool on) {
+  if (!on) {
+    controller_.halt();
+    targets_ = {};
+  } else if (!motors_enabled_) {
+    controller_.halt();  // a fresh enable starts from standstill set points
+  }
+  motors_enabled_ = on;
+}
+
+void Simulation::enable_sonar(bool on) {
+  sonar_.set_enabled(on);
+}
+void Simulation::reset_odometry() {
+  odometry_.reset();
+}
+void Simulation::set_velocity(double mm_s) {
+  controller_.set_velocity(mm_s);
+}
+void Simulation::set_rotational_velocity(double deg_s) {
+  controller_.set_rotational_velocity(deg_s);
+}
+void Simulation::set_wheel_velocities(double l, double r) {
+  controller_.set_wheel_velocities(l, r);
+}
+void Simulation::set_translational_accel(double mm_s2) {
+  controller_.set_translational_accel(mm_s2);
+}
+void Simulation::set_max_velocity(double mm_s) {
+  controller_.set_max_velocity(mm_s);
+}
+void Simulation::set_max_rotational_velocity(double deg_s) {
+  controller_.set_max_rotational_velocity(deg_s);
+}
+void Simulation::set_rotational_accel(double deg_s2) {
+  controller_.set_rotational_accel(deg_s2);
+}
+void Simulation::stop() {
+  controller_.stop();
+}
+
+RobotTelemetry Simulation::take_telemetry() {
+  RobotTelemetry t;
+  t.odom_x_mm = odometry_.x_mm();
+  t.odom_y_mm = odometry_.y_mm();
+  t.odom_theta_rad = odometry_.theta_rad();
+  t.left_mm_s = left_measured_;
+  t.right_mm_s = right_measured_;
+  t.rot_vel_deg_s = (right_measured_ - left_measured_) / (config_.effective_track_m * 1000) *
+                    180.0 / std::numbers::pi;
+  t.battery_v = 12.8;
+  t.left_stalled = left_stall_.stalled;
+  t.right_stalled = right_stall_.stalled;
+  t.motors_enabled = motors_enabled_;
+  t.sonar_enabled = sonar_.enabled();
+  t.moving = std::abs(left_measured_) > 5 || std::abs(right_measured_) > 5;
+  for (const SonarReading& r : sonar_.take_readings()) {
+    t.sonars_fired.push_back({static_cast<uint8_t>(r.index), r.range_m * 1000});
+  }
+  return t;
+}
+
+}  // namespace pmesh::sim

@@ -1,0 +1,114 @@
+// Simulation: one simulated Pioneer 3-AT in one world, stepped with a fixed physics step on its
+// own clock (never the wall clock). It is the robot the ARCOS server talks to: it implements
+// RobotPort in robot units, as the Pioneer's microcontroller would (velocity ramps, odometry from
+// the wheels, the sonar ring firing in sequence), and it keeps the ground truth that judges a run.
+// No DDS and no sockets here: the pioneer-sim program wires it to those.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+
+#include "sim_ode/arcos_server/robot_port.h"
+#include "sim_ode/odometry.h"
+#include "sim_ode/pioneer3at.h"
+#include "sim_ode/sonar_ring.h"
+#include "sim_ode/trajectory_recorder.h"
+#include "sim_ode/truth_monitor.h"
+#include "sim_ode/velocity_controller.h"
+#include "sim_ode/world.h"
+#include "sim_ode/world_spec.h"
+
+namespace pmesh::sim {
+
+struct SimConfig {
+  std::chrono::nanoseconds step = std::chrono::milliseconds(1);
+  uint64_t seed = 1;                    // sonar noise and ODE's solver ordering
+  std::optional<Pose2D> start_pose;     // overrides the world file's
+  bool motors_enabled_at_start = true;  // like MobileSim: a client may drive without ENABLE
+  // The differential track this skid-steer model turns like (measured on this model, see
+  // sim_ode/README.md): the controller and the odometry both use it, as the firmware does.
+  double effective_track_m = 0.40;
+  Pioneer3atParams robot;
+  MotionLimits limits;
+  SonarConfig sonar;
+  TruthConfig truth;
+  ContactParams contact;
+  double trajectory_period_s = 0.05;
+};
+
+// The ground truth at one instant.
+struct TruthState {
+  double time_s = 0;
+  Pose2D pose;
+  double vx = 0, vy = 0;     // world frame, m/s
+  double forward_speed = 0;  // m/s
+  double yaw_rate = 0;       // rad/s
+  double clearance = 0;      // metres
+  double distance_travelled = 0;
+  uint32_t collisions = 0;
+  bool in_contact = false;
+};
+
+class Simulation : public RobotPort {
+ public:
+  Simulation(const WorldSpec& spec, SimConfig config = {});
+
+  void step();                   // one physics step
+  void run_for(double seconds);  // whole steps covering `seconds`
+
+  std::chrono::nanoseconds sim_time() const { return config_.step * steps_; }
+  double sim_seconds() const { return std::chrono::duration<double>(sim_time()).count(); }
+  TruthState truth_state() const;
+
+  const World& world() const { return world_; }
+  World& world() { return world_; }
+  const Pioneer3at& robot() const { return robot_; }
+  const TruthMonitor& truth() const { return truth_; }
+  const TrajectoryRecorder& trajectory() const { return trajectory_; }
+  const Odometry& odometry() const { return odometry_; }
+  const SonarRing& sonar() const { return sonar_; }
+  const VelocityController& controller() const { return controller_; }
+  const WorldSpec& spec() const { return world_.spec(); }
+  const Pose2D& start_pose() const { return start_; }
+  bool motors_enabled() const { return motors_enabled_; }
+
+  // RobotPort
+  void enable_motors(bool on) override;
+  void enable_sonar(bool on) override;
+  void reset_odometry() override;
+  void set_velocity(double mm_s) override;
+  void set_rotational_velocity(double deg_s) override;
+  void set_wheel_velocities(double left_mm_s, double right_mm_s) override;
+  void set_translational_accel(double mm_s2) override;
+  void set_max_velocity(double mm_s) override;
+  void set_max_rotational_velocity(double deg_s) override;
+  void set_rotational_accel(double deg_s2) override;
+  void stop() override;
+  RobotTelemetry take_telemetry() override;
+
+ private:
+  struct StallDetector {
+    double since_s = -1;
+    bool stalled = false;
+    void update(double target, double measured, double now_s);
+  };
+
+  SimConfig config_;
+  Pose2D start_;
+  World world_;
+  Pioneer3at robot_;
+  VelocityController controller_;
+  Odometry odometry_;        // the robot's own, reset by SETO
+  Odometry odometry_world_;  // never reset, from the start pose: for the picture
+  SonarRing sonar_;
+  TruthMonitor truth_;
+  TrajectoryRecorder trajectory_;
+  bool motors_enabled_;
+  int64_t steps_ = 0;
+  WheelTargets targets_;
+  double left_measured_ = 0, right_measured_ = 0;  // mm/s
+  StallDetector left_stall_, right_stall_;
+};
+
+}  // namespace pmesh::sim

@@ -1,0 +1,31 @@
+// TrajectoryRecorder: the run's true path and odometry path, sampled sparsely in simulated time,
+// for the top-down picture at exit. The odometry path is kept in the world frame: the robot's
+// own odometry (which SETO may reset) aligned to the start pose, so the two paths share an origin.
+#pragma once
+
+#include <vector>
+
+#include "sim_ode/world_spec.h"
+
+namespace pmesh::sim {
+
+struct TrajectorySample {
+  double time_s = 0;
+  Pose2D truth;
+  Pose2D odometry;  // world frame, aligned to the start pose
+};
+
+class TrajectoryRecorder {
+ public:
+  explicit TrajectoryRecorder(double period_s = 0.05) : period_s_(period_s) {}
+
+  // Keeps the sample if `period_s` passed since the previous kept one.
+  void record(double time_s, const Pose2D& truth, const Pose2D& odometry_world);
+  const std::vector<TrajectorySample>& samples() const { return samples_; }
+
+ private:
+  double period_s_;
+  std::vector<TrajectorySample> samples_;
+};
+
+}  // namespace pmesh::sim

@@ -1,0 +1,248 @@
+#include "sim_ode/world_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <sstream>
+
+namespace pmesh::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+int line_of(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? 0 : mark.line + 1;
+}
+
+// Reads one YAML mapping, remembering where it is so errors can name file, line and field.
+class Reader {
+ public:
+  Reader(const std::string& file, YAML::Node node, std::string field)
+      : file_(file), node_(std::move(node)), field_(std::move(field)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& sub,
+                         const std::string& what) const {
+    const int line = at.IsDefined() ? line_of(at) : line_of(node_);
+    throw WorldFileError(file_, line, join(sub), what);
+  }
+
+  void require_map() const {
+    if (!node_.IsMap()) fail(node_, "", "expected a mapping");
+  }
+
+  // Rejects keys the format does not know, so that a typo is an error, not a silent default.
+  void only_keys(std::initializer_list<const char*> allowed) const {
+    require_map();
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      bool known = false;
+      for (const char* a : allowed)
+        known = known || key == a;
+      if (!known) {
+        std::string list;
+        for (const char* a : allowed)
+          list += std::string(list.empty() ? "" : ", ") + a;
+        fail(kv.first, key, "unknown field (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  bool has(const char* key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+
+  double number(const char* key, std::optional<double> fallback = std::nullopt) const {
+    const YAML::Node n = node_[key];
+    if (!n.IsDefined() || n.IsNull()) {
+      if (fallback) return *fallback;
+      fail(node_, key, "missing required field");
+    }
+    return as_number(n, key);
+  }
+
+  double positive(const char* key, std::optional<double> fallback = std::nullopt) const {
+    const double v = number(key, fallback);
+    if (!(v > 0)) fail(node_[key], key, "must be greater than 0");
+    return v;
+  }
+
+  std::string text(const char* key, const std::string& fallback) const {
+    const YAML::Node n = node_[key];
+    if (!n.IsDefined() || n.IsNull()) return fallback;
+    if (!n.IsScalar()) fail(n, key, "expected a string");
+    return n.as<std::string>();
+  }
+
+  std::vector<double> numbers(const char* key, size_t count, const std::string& shape) const {
+    const YAML::Node n = node_[key];
+    if (!n.IsDefined() || n.IsNull()) fail(node_, key, "missing required field " + shape);
+    if (!n.IsSequence() || n.size() != count) {
+      fail(n, key, "expected " + std::to_string(count) + " numbers " + shape);
+    }
+    std::vector<double> out;
+    for (size_t i = 0; i < count; ++i)
+      out.push_back(as_number(n[i], std::string(key) + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  Reader child(const char* key) const { return Reader(file_, node_[key], join(key)); }
+  const YAML::Node& node() const { return node_; }
+  const std::string& field() const { return field_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  std::string join(const std::string& sub) const {
+    if (sub.empty()) return field_;
+    return field_.empty() ? sub : field_ + "." + sub;
+  }
+
+  double as_number(const YAML::Node& n, const std::string& sub) const {
+    if (!n.IsScalar()) fail(n, sub, "expected a number");
+    double v = 0;
+    if (!YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
+      fail(n, sub, "expected a number, got '" + n.Scalar() + "'");
+    }
+    return v;
+  }
+
+  const std::string& file_;
+  YAML::Node node_;
+  std::string field_;
+};
+
+// Iterates a top-level list (walls, boxes, cylinders), giving each element a Reader.
+template <typename Fn>
+void each_item(const Reader& root, const char* key, Fn&& fn) {
+  const YAML::Node list = root.node()[key];
+  if (!list.IsDefined() || list.IsNull()) return;
+  if (!list.IsSequence()) root.fail(list, key, "expected a list");
+  for (size_t i = 0; i < list.size(); ++i) {
+    Reader item(root.file(), list[i], std::string(key) + "[" + std::to_string(i) + "]");
+    item.require_map();
+    fn(item, i);
+  }
+}
+
+void check_unique_name(const Reader& item, const std::string& name, std::set<std::string>& names) {
+  if (!names.insert(name).second)
+    item.fail(item.node()["name"], "name", "duplicate obstacle name '" + name + "'");
+}
+
+WorldSpec parse_root(const YAML::Node& doc, const std::string& file) {
+  Reader root(file, doc, "");
+  if (!doc.IsMap())
+    throw WorldFileError(file, line_of(doc), "(document)", "expected a mapping at the top level");
+  root.only_keys({"name", "gravity", "floor", "start", "walls", "boxes", "cylinders"});
+
+  WorldSpec spec;
+  spec.source = file;
+  spec.name = root.text("name", "world");
+  if (root.has("gravity")) {
+    const auto g = root.numbers("gravity", 3, "[x, y, z] in m/s^2");
+    for (int i = 0; i < 3; ++i)
+      spec.gravity[i] = g[i];
+  }
+  if (root.has("floor")) {
+    Reader floor = root.child("floor");
+    floor.only_keys({"friction"});
+    spec.floor_friction = floor.positive("friction", 1.0);
+  }
+  if (root.has("start")) {
+    Reader start = root.child("start");
+    start.only_keys({"x", "y", "theta_deg"});
+    spec.start.x = start.number("x");
+    spec.start.y = start.number("y");
+    spec.start.theta = start.number("theta_deg", 0.0) * kDegToRad;
+  }
+
+  std::set<std::string> names;
+  each_item(root, "walls", [&](const Reader& item, size_t i) {
+    item.only_keys({"name", "from", "to", "thickness", "height"});
+    const auto a = item.numbers("from", 2, "[x, y] in metres");
+    const auto b = item.numbers("to", 2, "[x, y] in metres");
+    const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+    if (length <= 0)
+      item.fail(item.node()["to"], "to", "a wall needs 'from' and 'to' at different points");
+    BoxSpec box;
+    box.name = item.text("name", "wall" + std::to_string(i));
+    box.is_wall = true;
+    box.x = (a[0] + b[0]) / 2;
+    box.y = (a[1] + b[1]) / 2;
+    box.size_x = length;
+    box.size_y = item.positive("thickness", 0.1);
+    box.height = item.positive("height", 0.6);
+    box.yaw = std::atan2(b[1] - a[1], b[0] - a[0]);
+    check_unique_name(item, box.name, names);
+    spec.boxes.push_back(box);
+  });
+  each_item(root, "boxes", [&](const Reader& item, size_t i) {
+    item.only_keys({"name", "center", "size", "yaw_deg"});
+    const auto c = item.numbers("center", 2, "[x, y] in metres");
+    const auto s = item.numbers("size", 3, "[x, y, height] in metres");
+    for (int k = 0; k < 3; ++k) {
+      if (!(s[k] > 0)) item.fail(item.node()["size"], "size", "every size must be greater than 0");
+    }
+    BoxSpec box;
+    box.name = item.text("name", "box" + std::to_string(i));
+    box.x = c[0];
+    box.y = c[1];
+    box.size_x = s[0];
+    box.size_y = s[1];
+    box.height = s[2];
+    box.yaw = item.number("yaw_deg", 0.0) * kDegToRad;
+    check_unique_name(item, box.name, names);
+    spec.boxes.push_back(box);
+  });
+  each_item(root, "cylinders", [&](const Reader& item, size_t i) {
+    item.only_keys({"name", "center", "radius", "height"});
+    const auto c = item.numbers("center", 2, "[x, y] in metres");
+    CylinderSpec cyl;
+    cyl.name = item.text("name", "cylinder" + std::to_string(i));
+    cyl.x = c[0];
+    cyl.y = c[1];
+    cyl.radius = item.positive("radius");
+    cyl.height = item.positive("height", 0.6);
+    check_unique_name(item, cyl.name, names);
+    spec.cylinders.push_back(cyl);
+  });
+  return spec;
+}
+
+}  // namespace
+
+WorldFileError::WorldFileError(std::string file, int line, std::string field,
+                               const std::string& what)
+    : std::runtime_error(file + ":" + std::to_string(line) + ": " +
+                         (field.empty() ? "" : field + ": ") + what),
+      file_(std::move(file)),
+      line_(line),
+      field_(std::move(field)) {}
+
+WorldSpec parse_world(const std::string& yaml_text, const std::string& source_name) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw WorldFileError(source_name, e.mark.is_null() ? 0 : e.mark.line + 1, "(syntax)", e.msg);
+  }
+  try {
+    return parse_root(doc, source_name);
+  } catch (const WorldFileError&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    throw WorldFileError(source_name, e.mark.is_null() ? 0 : e.mark.line + 1, "(document)", e.msg);
+  }
+}
+
+WorldSpec load_world_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw WorldFileError(path, 0, "", "cannot open world file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_world(text.str(), path);
+}
+
+}  // namespace pmesh::sim
