@@ -34,7 +34,10 @@ int decode_status(int status) {
 
 ChildProcess::ChildProcess(std::vector<std::string> argv, std::vector<std::string> extra_env) {
   static std::atomic<int> counter{0};
-  const std::string base = temp_dir("child") + "/" + std::to_string(counter++);
+  // One directory for all children of this process: temp_dir() empties the directory it names,
+  // which would delete the output files of children still running.
+  static const std::string dir = temp_dir("child");
+  const std::string base = dir + "/" + std::to_string(counter++);
   stdout_path_ = base + ".out";
   stderr_path_ = base + ".err";
   pid_ = fork();
