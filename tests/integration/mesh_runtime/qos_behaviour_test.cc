@@ -26,7 +26,8 @@ TEST(QosBehaviour, KeepLastOneKeepsOnlyTheNewest) {
   }
   std::this_thread::sleep_for(300ms);  // let all five arrive before taking
   std::vector<double> seen;
-  reader.take_each([&](const pmesh_RobotState& s, const dds_sample_info_t&) { seen.push_back(s.x_m); }, 5s);
+  reader.take_each(
+      [&](const pmesh_RobotState& s, const dds_sample_info_t&) { seen.push_back(s.x_m); }, 5s);
   ASSERT_EQ(seen.size(), 1u);
   EXPECT_EQ(seen[0], 4.0);
 }
@@ -42,7 +43,9 @@ TEST(QosBehaviour, TransientLocalReachesALateReader) {
   Reader<pmesh_ServiceStatus> reader(participant, {.qos = std::nullopt, .robot = "late"});
   double uptime = 0;
   for (int i = 0; i < 50 && uptime == 0; ++i) {
-    reader.take_each([&](const pmesh_ServiceStatus& s, const dds_sample_info_t&) { uptime = s.uptime_s; }, 200ms);
+    reader.take_each(
+        [&](const pmesh_ServiceStatus& s, const dds_sample_info_t&) { uptime = s.uptime_s; },
+        200ms);
   }
   EXPECT_EQ(uptime, 42);
 }
