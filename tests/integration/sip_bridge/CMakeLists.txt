@@ -1,0 +1,5 @@
+# sip-bridge, the program, against the simulator's ARCOS server embedded in the test.
+pmesh_add_integration_test(sip_bridge_emulator_test
+  SOURCES bridge_emulator_test.cc
+  LIBS pmesh_arcos_server pmesh_runtime)
+add_dependencies(sip_bridge_emulator_test sip-bridge)
