@@ -32,7 +32,15 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
                  "QoS override [TOPIC:]key=value[,key=value]; keys: reliability (reliable|best-effort), "
                  "depth (N, 0 = keep all), durability (volatile|transient-local), deadline (s|none), "
                  "lifespan (s|none). Repeatable; later ones win.")
-      ->each([](const std::string& spec) { parse_qos_override(spec); });
+      ->each([](const std::string& spec) {
+        // CLI11 turns only its own ValidationError into a usage error; anything else escaping
+        // the parser would abort the program.
+        try {
+          parse_qos_override(spec);
+        } catch (const std::invalid_argument& e) {
+          throw CLI::ValidationError(e.what());
+        }
+      });
 }
 
 const char* project_version() { return internal::kProjectVersion; }
