@@ -11,3 +11,7 @@ pmesh_add_unit_test(idl_json_test
 pmesh_add_unit_test(idl_qos_test
   SOURCES qos_override_test.cc
   LIBS pmesh_runtime)
+
+pmesh_add_unit_test(pmesh_topic_rate_test
+  SOURCES rate_meter_test.cc
+  LIBS pmesh_topic_tool)
