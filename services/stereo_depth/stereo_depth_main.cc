@@ -1,0 +1,103 @@
+// stereo-depth: the stereo obstacle detector service. StereoFrame (or image files, or two
+// cameras) in, StereoObstacle out.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+
+#include "idl/service/service_context.h"
+#include "services/stereo_depth/frame_source.h"
+#include "services/stereo_depth/stereo_depth_service.h"
+
+int main(int argc, char** argv) {
+  using namespace pmesh::stereo;
+  pmesh::CommonOptions common;
+  StereoDepthConfig config;
+  PipelineOptions& p = config.pipeline;
+  CLI::App app{"stereo-depth: contour stereo obstacle detector (StereoFrame -> StereoObstacle)"};
+  pmesh::add_common_options(app, common, "stereo-depth");
+
+  app.add_option("--calibration", config.calibration_path,
+                 "stereo calibration (OpenCV YAML from stereo-calibrate)")
+      ->required();
+  std::string left, right, list;
+  app.add_option("--left", left,
+                 "left image file (with --right): process this pair instead of StereoFrame");
+  app.add_option("--right", right, "right image file");
+  app.add_option("--list", list,
+                 "pairs to process: OpenCV image list (XML/YAML) or text 'left right' lines");
+  app.add_flag("--loop", config.loop_files, "repeat the files forever");
+  app.add_option("--rate", config.file_rate_hz, "frames per second from files")
+      ->capture_default_str();
+  app.add_option("--camera-left", config.camera_left, "left camera index (VideoCapture)");
+  app.add_option("--camera-right", config.camera_right, "right camera index (VideoCapture)");
+  app.add_option("--camera", config.camera, "only StereoFrame samples of this camera rig");
+  app.add_option("--debug-dir", config.debug_dir,
+                 "write rectified, morphology, contour and match images here");
+  app.add_option("--debug-every", config.debug_every, "debug images for every n-th frame")
+      ->capture_default_str();
+  app.add_option("--max-points", config.max_points, "3D points published per frame (<= 512)")
+      ->capture_default_str();
+
+  std::string mode = "best";
+  app.add_option(
+         "--mode", mode,
+         "matcher preset: published (raw cosine, exactly the paper), ncc (zero-mean windows), best "
+         "(NCC + sub-pixel + left-right check + coarse-to-fine + no horizontal edges)")
+      ->check(CLI::IsMember({"published", "ncc", "best"}))
+      ->capture_default_str();
+  app.add_option("--window", p.matcher.window, "matching window N (odd)")->capture_default_str();
+  app.add_option("--min-disparity", p.matcher.min_disparity)->capture_default_str();
+  app.add_option("--max-disparity", p.matcher.max_disparity)->capture_default_str();
+  app.add_option("--threshold", p.matcher.threshold, "minimum best cosine")->capture_default_str();
+  app.add_option("--morph-shape", p.contours.element_shape, "0 rect, 1 cross, 2 ellipse")
+      ->capture_default_str();
+  app.add_option("--morph-size", p.contours.element_size, "morphology element size (odd)")
+      ->capture_default_str();
+  app.add_option("--opening", p.contours.opening_iterations, "opening iterations")
+      ->capture_default_str();
+  app.add_option("--closing-repeats", p.contours.closing_repeats, "closings after the opening")
+      ->capture_default_str();
+  app.add_option("--canny-low", p.contours.canny_low)->capture_default_str();
+  app.add_option("--canny-high", p.contours.canny_high)->capture_default_str();
+  double pitch_deg = 0;
+  app.add_option("--camera-height", p.mount.height_m, "camera height above the floor, m")
+      ->capture_default_str();
+  app.add_option("--camera-forward", p.mount.forward_m, "camera ahead of the robot origin, m")
+      ->capture_default_str();
+  app.add_option("--camera-pitch", pitch_deg, "camera pitch, degrees, positive down")
+      ->capture_default_str();
+  app.add_option("--max-range", p.front.max_forward_m, "ignore obstacles farther than this, m")
+      ->capture_default_str();
+  app.add_option("--half-width", p.front.half_width_m, "front region half width, m")
+      ->capture_default_str();
+  app.add_option("--min-cluster", p.front.min_cluster,
+                 "points that must agree on the nearest disparity")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  p.mount.pitch_rad = pitch_deg * M_PI / 180.0;
+  if (mode != "published") p.matcher.zero_mean = true;
+  if (mode == "best") {
+    p.matcher.subpixel = true;
+    p.matcher.lr_check = true;
+    p.matcher.coarse_to_fine = true;
+    p.contours.max_edge_slope = 2.0;
+  }
+  if (left.empty() != right.empty()) {
+    std::fprintf(stderr, "stereo-depth: --left and --right go together\n");
+    return 2;
+  }
+  if ((config.camera_left >= 0) != (config.camera_right >= 0)) {
+    std::fprintf(stderr, "stereo-depth: --camera-left and --camera-right go together\n");
+    return 2;
+  }
+  return pmesh::run_service("stereo-depth", common, [&](pmesh::ServiceContext& ctx) {
+    if (!left.empty()) config.files.push_back({left, right});
+    if (!list.empty()) {
+      const auto pairs = read_pair_list(list);
+      config.files.insert(config.files.end(), pairs.begin(), pairs.end());
+    }
+    StereoDepthService service(ctx, config);
+    return service.run();
+  });
+}
