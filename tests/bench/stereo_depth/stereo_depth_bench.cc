@@ -1,0 +1,128 @@
+// Per-frame cost of the whole contour stereo pipeline (rectify with real maps, gray, morphology,
+// Canny, matching, triangulation, front distance) at 640x480 on one core, for each matcher mode,
+// beside OpenCV's StereoBM and StereoSGBM computing disparity on the same rectified pair with
+// the same disparity range. The pair is Middlebury's Aloe scaled to 640 px wide and cropped to
+// 480 rows (opencv-doc examples); a synthetic box scene is the fallback.
+#include <benchmark/benchmark.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+#include <filesystem>
+
+#include "services/stereo_depth/disparity_accuracy.h"
+#include "services/stereo_depth/stereo_pipeline.h"
+#include "services/stereo_depth/synthetic_scene.h"
+
+namespace {
+
+using namespace pmesh::stereo;
+
+constexpr int kMaxDisparity = 127;  // the pipeline searches 0..127; BM and SGBM get 128 too
+
+struct Pair {
+  cv::Mat left, right;
+  StereoCalibration calibration;  // not the identity: the pipeline really remaps
+};
+
+const Pair& pair() {
+  static const Pair p = [] {
+    Pair out;
+    const std::string dir = "/usr/share/doc/opencv-doc/examples/data/";
+    if (std::filesystem::exists(dir + "aloeL.jpg")) {
+      const MiddleburyPair aloe =
+          load_middlebury(dir + "aloeL.jpg", dir + "aloeR.jpg", dir + "aloeGT.png", 640);
+      const int top = (aloe.left.rows - 480) / 2;
+      out.left = aloe.left.rowRange(top, top + 480).clone();
+      out.right = aloe.right.rowRange(top, top + 480).clone();
+    } else {
+      SyntheticScene scene;
+      scene.boxes.push_back({-0.3, 0.3, -0.2, 0.4, 1.4});
+      const SyntheticPair s = render_scene(scene);
+      out.left = s.left;
+      out.right = s.right;
+    }
+    out.calibration = StereoCalibration::rectified({640, 480}, 500, 0.1, 319.5, 239.5);
+    // A tiny rectifying rotation, so that the maps are not the identity and remap runs.
+    cv::Rodrigues(cv::Vec3d(0, 1e-4, 0), out.calibration.R1);
+    out.calibration.R2 = out.calibration.R1.clone();
+    return out;
+  }();
+  return p;
+}
+
+enum Mode { kPublished, kNcc, kNccSubpixelLr, kBest, kBestNoCoarse };
+
+PipelineOptions options(Mode mode) {
+  PipelineOptions o;
+  o.matcher.max_disparity = kMaxDisparity;
+  if (mode != kPublished) o.matcher.zero_mean = true;
+  if (mode == kNccSubpixelLr || mode == kBest || mode == kBestNoCoarse) {
+    o.matcher.subpixel = true;
+    o.matcher.lr_check = true;
+  }
+  if (mode == kBest || mode == kBestNoCoarse) o.contours.max_edge_slope = 2.0;
+  if (mode == kBest) o.matcher.coarse_to_fine = true;
+  return o;
+}
+
+void BM_Pipeline(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const Pair& p = pair();
+  StereoPipeline pipeline(p.calibration, options(static_cast<Mode>(state.range(0))));
+  StageTimes sum;
+  std::size_t contours = 0, matched = 0;
+  for (auto _ : state) {
+    const StereoResult& r = pipeline.process(p.left, p.right);
+    benchmark::DoNotOptimize(r.front.distance_m);
+    sum.rectify += r.times.rectify;
+    sum.contours += r.times.contours;
+    sum.match += r.times.match;
+    sum.depth += r.times.depth;
+    contours = r.stats.searched;
+    matched = r.stats.matched;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["contour_px"] = static_cast<double>(contours);
+  state.counters["matched_px"] = static_cast<double>(matched);
+  state.counters["rectify_ms"] = 1e3 * sum.rectify / n;
+  state.counters["contours_ms"] = 1e3 * sum.contours / n;
+  state.counters["match_ms"] = 1e3 * sum.match / n;
+  state.counters["depth_ms"] = 1e3 * sum.depth / n;
+}
+BENCHMARK(BM_Pipeline)
+    ->ArgName("mode")
+    ->Arg(kPublished)
+    ->Arg(kNcc)
+    ->Arg(kNccSubpixelLr)
+    ->Arg(kBestNoCoarse)
+    ->Arg(kBest)
+    ->Unit(benchmark::kMillisecond);
+
+void BM_StereoBM(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const Pair& p = pair();
+  auto bm = cv::StereoBM::create(kMaxDisparity + 1, 15);
+  cv::Mat disparity;
+  for (auto _ : state) {
+    bm->compute(p.left, p.right, disparity);
+    benchmark::DoNotOptimize(disparity.data);
+  }
+}
+BENCHMARK(BM_StereoBM)->Unit(benchmark::kMillisecond);
+
+void BM_StereoSGBM(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const Pair& p = pair();
+  auto sgbm = cv::StereoSGBM::create(0, kMaxDisparity + 1, 5, 8 * 25, 32 * 25, 1, 0, 10, 100, 2);
+  cv::Mat disparity;
+  for (auto _ : state) {
+    sgbm->compute(p.left, p.right, disparity);
+    benchmark::DoNotOptimize(disparity.data);
+  }
+}
+BENCHMARK(BM_StereoSGBM)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,5 @@
+pmesh_add_integration_test(stereo_depth_service_test
+  SOURCES stereo_depth_service_test.cc
+  LIBS pmesh_stereo pmesh_runtime)
+# The service under test must be built first.
+add_dependencies(stereo_depth_service_test stereo-depth)
