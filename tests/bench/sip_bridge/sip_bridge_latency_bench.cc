@@ -38,6 +38,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
+// Set when a benchmark could not measure: the smoke run must fail then, not pass silently.
+std::atomic<bool> g_failed{false};
+
 // A participant on the benchmark's own domain, with the built-in loopback profile.
 ParticipantConfig bench_config(const std::string& robot) {
   ParticipantConfig config;
@@ -228,6 +231,7 @@ void BM_WheelCommandToVel2(benchmark::State& state) {
       }
     }
     if (!seen) {
+      g_failed = true;
       state.SkipWithError("no VEL2 from the bridge within 5 s");
       break;
     }
@@ -240,4 +244,10 @@ BENCHMARK(BM_WheelCommandToVel2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 }  // namespace
 }  // namespace pmesh::sip_bridge
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return pmesh::sip_bridge::g_failed ? 1 : 0;
+}
