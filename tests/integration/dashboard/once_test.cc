@@ -19,8 +19,9 @@ TEST(DashboardOnce, PrintsTheLiveValuesOfTheRobotAskedFor) {
       60s);
   SCOPED_TRACE(run.out + "\n--- stderr ---\n" + run.err);
   ASSERT_EQ(run.exit_code, 0);
-  EXPECT_NE(run.out.find("robot once-robot (2/2)"),
-            std::string::npos);  // and once-other, a tab away
+  // Its own page, not once-other's. (No exact robot count: the two robots here are not
+  // necessarily all there are on this domain.)
+  EXPECT_NE(run.out.find("robot once-robot ("), std::string::npos);
   EXPECT_NE(run.out.find("0 0.42"), std::string::npos);
   EXPECT_NE(run.out.find("3 1.57"), std::string::npos);
   EXPECT_NE(run.out.find("7 0.28"), std::string::npos);
