@@ -22,7 +22,7 @@
 namespace pmesh::sim {
 
 struct SimConfig {
-  std::chrono::nanoseconds step = std::chrono::milliseconds(1);
+  std::chrono::nanoseconds step = std::chrono::milliseconds(2);
   uint64_t seed = 1;                    // sonar noise and ODE's solver ordering
   std::optional<Pose2D> start_pose;     // overrides the world file's
   bool motors_enabled_at_start = true;  // like MobileSim: a client may drive without ENABLE

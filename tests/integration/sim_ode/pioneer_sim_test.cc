@@ -1,0 +1,159 @@
+// The pioneer-sim process: it publishes SimTruth over DDS, exits by itself after --duration with
+// a summary and a trajectory picture, and an ARCOS client on TCP can drive it (what the truth
+// shows). The ARCOS protocol itself is tested with the server (tests/unit/arcos_server).
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <thread>
+
+#include "SimTruth.h"
+#include "idl/runtime/reader.h"
+#include "services/sip_bridge/arcos/command.h"
+#include "services/sip_bridge/arcos/packet.h"
+#include "tests/support/child_process.h"
+#include "tests/support/test_environment.h"
+
+namespace pmesh {
+namespace {
+
+using namespace std::chrono_literals;
+
+struct TruthCopy {
+  double sim_time_s = -1, x = 0, y = 0, v = 0, clearance = 0;
+  uint32_t collisions = 0;
+};
+
+std::vector<std::string> sim_args(const std::string& robot, std::vector<std::string> extra) {
+  std::vector<std::string> args{testing::program("pioneer-sim"),
+                                "--domain",
+                                std::to_string(testing::test_domain()),
+                                "--robot",
+                                robot,
+                                "--port",
+                                "0",
+                                "--headless",
+                                "--seed",
+                                "3"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+// Takes SimTruth samples until `done` holds for one (or the timeout); returns the last one.
+template <typename Pred>
+TruthCopy wait_truth(Reader<pmesh_SimTruth>& reader, std::chrono::seconds timeout, Pred&& done) {
+  TruthCopy last;
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  bool ok = false;
+  while (!ok && std::chrono::steady_clock::now() < until) {
+    reader.take_each(
+        [&](const pmesh_SimTruth& s, const dds_sample_info_t& info) {
+          if (!info.valid_data) return;
+          last = {s.sim_time_s, s.x_m, s.y_m, s.v_mps, s.clearance_m, s.collision_count};
+          ok = ok || done(last);
+        },
+        200ms);
+  }
+  return last;
+}
+
+TEST(PioneerSim, RunsForItsDurationPublishingTruthAndDrawsThePicture) {
+  const std::string robot = "sim-duration";
+  Participant participant(testing::test_participant_config(robot));
+  Reader<pmesh_SimTruth> reader(participant, {.qos = std::nullopt, .robot = robot});
+  const std::string png = testing::temp_dir("pioneer-sim-png") + "/run.png";
+  testing::ChildProcess sim(
+      sim_args(robot, {"--speed", "4", "--duration", "8", "--world", "sim_ode/worlds/corridor.yaml",
+                       "--trajectory-png", png}));
+  const TruthCopy t =
+      wait_truth(reader, 30s, [](const TruthCopy& c) { return c.sim_time_s > 1.0; });
+  EXPECT_GT(t.sim_time_s, 1.0);
+  EXPECT_NEAR(t.x, 0.7, 0.02);            // the corridor's start, standing still
+  EXPECT_NEAR(t.clearance, 0.446, 0.02);  // the start wall behind it: 0.7 - 0.254
+  const auto code = sim.wait(60s);
+  ASSERT_TRUE(code.has_value()) << "pioneer-sim did not exit after --duration";
+  EXPECT_EQ(*code, 0) << sim.stderr_text();
+  EXPECT_NE(sim.stderr_text().find("summary: sim 8.0 s"), std::string::npos) << sim.stderr_text();
+  ASSERT_TRUE(std::filesystem::exists(png));
+  std::ifstream in(png, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  EXPECT_GT(std::filesystem::file_size(png), 1000u);
+}
+
+TEST(PioneerSim, BadWorldFileFailsNamingIt) {
+  const std::string dir = testing::temp_dir("pioneer-sim-bad-world");
+  const std::string path = dir + "/bad.yaml";
+  std::ofstream(path) << "name: bad\nboxes:\n  - {name: a, center: [1, 2], size: [1, one, 1]}\n";
+  const testing::RunResult r =
+      testing::run_program(sim_args("sim-bad-world", {"--world", path, "--duration", "1"}), 60s);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find(path + ":3: boxes[0].size[1]"), std::string::npos) << r.err;
+}
+
+class ArcosClient {
+ public:
+  explicit ArcosClient(uint16_t port) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(port);
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+  }
+  ~ArcosClient() { ::close(fd_); }
+  bool connected() const { return connected_; }
+  void send(const std::vector<uint8_t>& payload) {
+    const auto packet = arcos::frame_packet(payload);
+    ASSERT_EQ(::write(fd_, packet.data(), packet.size()), static_cast<ssize_t>(packet.size()));
+  }
+
+ private:
+  int fd_ = -1;
+  bool connected_ = false;
+};
+
+TEST(PioneerSim, AnArcosClientDrivesItAndTheTruthShowsIt) {
+  const std::string robot = "sim-drive";
+  Participant participant(testing::test_participant_config(robot));
+  Reader<pmesh_SimTruth> reader(participant, {.qos = std::nullopt, .robot = robot});
+  testing::ChildProcess sim(sim_args(robot, {"--world", "sim_ode/worlds/empty_room.yaml"}));
+  ASSERT_TRUE(sim.wait_for_output("pioneer-sim ready", 30s)) << sim.stderr_text();
+  std::smatch m;
+  const std::string out = sim.stdout_text();
+  ASSERT_TRUE(std::regex_search(out, m, std::regex("arcos 127\\.0\\.0\\.1:(\\d+)")));
+  ArcosClient client(static_cast<uint16_t>(std::stoi(m[1])));
+  ASSERT_TRUE(client.connected());
+  for (uint8_t sync : {arcos::kSync0, arcos::kSync1, arcos::kSync2}) {
+    client.send(arcos::command_payload(sync));
+    std::this_thread::sleep_for(50ms);
+  }
+  client.send(arcos::command_payload(arcos::Cmd::Open));
+  client.send(arcos::command_payload(arcos::Cmd::Enable, 1));
+  client.send(arcos::command_payload(arcos::Cmd::Vel, 300));
+  // Keep the watchdog fed while waiting for the robot to reach speed.
+  TruthCopy t;
+  for (int i = 0; i < 60 && !(t.v > 0.28 && t.x > 0.3); ++i) {
+    client.send(arcos::command_payload(arcos::Cmd::Pulse));
+    t = wait_truth(reader, 1s, [](const TruthCopy& c) { return c.v > 0.28 && c.x > 0.3; });
+  }
+  EXPECT_NEAR(t.v, 0.3, 0.015);
+  EXPECT_GT(t.x, 0.3);
+  client.send(arcos::command_payload(arcos::Cmd::Vel, 0));
+  sim.signal(SIGTERM);
+  const auto code = sim.wait(30s);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 0) << sim.stderr_text();
+  EXPECT_NE(sim.stderr_text().find("summary:"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pmesh
