@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -349,6 +350,28 @@ TEST_F(ArcosServerTest, GarbageBadChecksumsAndTruncatedPacketsAreDroppedAndCount
   const std::size_t sips = sip_count(c);
   advance(300ms);
   ASSERT_TRUE(until([&] { return sip_count(c) >= sips + 3; }, {&c}));
+}
+
+TEST_F(ArcosServerTest, RandomFloodThenTheSessionStillWorks) {
+  start();
+  TestClient c = TestClient::tcp(server_->port());
+  handshake(c);
+  std::mt19937 rng(42);
+  std::uniform_int_distribution<int> byte(0, 255);
+  Bytes flood(16 * 1024);  // fits the loopback socket buffers: the test polls the server only later
+  for (uint8_t& b : flood)
+    b = static_cast<uint8_t>(byte(rng));
+  c.send_raw(flood);
+  // A header-looking byte pair at the end of the flood may announce up to 255 bytes: the VEL
+  // that follows is recovered once those bytes are in, hence the padding after it.
+  for (int i = 0; i < 2; ++i) {
+    c.send(command_payload(Cmd::Vel, 321));
+    c.send_raw(Bytes(300, 0x00));
+  }
+  ASSERT_TRUE(until([&] { return robot_.vel == 321; }, {&c}))
+      << "stats: garbage " << server_->stats().garbage_bytes;
+  EXPECT_GT(server_->stats().garbage_bytes, 0u);
+  EXPECT_TRUE(server_->client_open());
 }
 
 TEST_F(ArcosServerTest, DisconnectStopsTheRobotAndTheNextClientConnects) {
