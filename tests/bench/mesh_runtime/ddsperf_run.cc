@@ -9,14 +9,16 @@
 namespace pmesh::bench {
 
 std::optional<DdsperfFigure> run_ddsperf(const std::string& ddsperf, const std::string& config_xml,
-                                         int domain, int bytes, int seconds, std::string& error) {
+                                         int domain, int bytes, const std::string& mode,
+                                         int seconds, std::string& error) {
   const std::vector<std::string> env{"CYCLONEDDS_URI=file://" + config_xml};
   const std::string d = std::to_string(domain);
   // The pong outlives the ping by a little; -D bounds both even if this process dies.
-  testing::ChildProcess pong({ddsperf, "-i", d, "-D", std::to_string(seconds + 3), "pong"}, env);
-  testing::ChildProcess ping(
-      {ddsperf, "-i", d, "-D", std::to_string(seconds), "ping", "size", std::to_string(bytes)},
-      env);
+  testing::ChildProcess pong({ddsperf, "-i", d, "-D", std::to_string(seconds + 3), "pong", mode},
+                             env);
+  testing::ChildProcess ping({ddsperf, "-i", d, "-D", std::to_string(seconds), "ping", "size",
+                              std::to_string(bytes), mode},
+                             env);
   if (!ping.wait(std::chrono::seconds(seconds + 20))) {
     error = "ddsperf ping did not finish";
     return std::nullopt;

@@ -127,7 +127,7 @@ std::string self_path() {
 }
 
 void print_row(const char* what, double p50_rtt, double p99_rtt, const std::string& note) {
-  std::printf("  %-34s %10.1f %10.1f %10.1f %10.1f  %s\n", what, p50_rtt, p99_rtt, p50_rtt / 2,
+  std::printf("  %-38s %10.1f %10.1f %10.1f %10.1f  %s\n", what, p50_rtt, p99_rtt, p50_rtt / 2,
               p99_rtt / 2, note.c_str());
 }
 
@@ -194,14 +194,16 @@ int main(int argc, char** argv) {
 
   const std::string config_xml = std::string(PMESH_SOURCE_DIR) + "/deploy/cyclonedds/loopback.xml";
   const int seconds = smoke ? 2 : 5;
-  std::string small_error, large_error;
+  std::string small_error, waitset_error, large_error;
   const auto small =
-      run_ddsperf(PMESH_DDSPERF, config_xml, ddsperf_domain, 12, seconds, small_error);
-  const auto large =
-      run_ddsperf(PMESH_DDSPERF, config_xml, ddsperf_domain, 614400, seconds, large_error);
+      run_ddsperf(PMESH_DDSPERF, config_xml, ddsperf_domain, 12, "listener", seconds, small_error);
+  const auto small_waitset =
+      run_ddsperf(PMESH_DDSPERF, config_xml, ddsperf_domain, 12, "waitset", seconds, waitset_error);
+  const auto large = run_ddsperf(PMESH_DDSPERF, config_xml, ddsperf_domain, 614400, "listener",
+                                 seconds, large_error);
 
   std::printf("\nTwo processes on loopback (deploy/cyclonedds/loopback.xml), microseconds:\n");
-  std::printf("  %-34s %10s %10s %10s %10s\n", "", "rtt p50", "rtt p99", "1-way p50", "1-way p99");
+  std::printf("  %-38s %10s %10s %10s %10s\n", "", "rtt p50", "rtt p99", "1-way p50", "1-way p99");
   auto mesh_row = [](const char* what, const Measured& m) {
     print_row(what, percentile(m.rtt_us, 0.5), percentile(m.rtt_us, 0.99),
               std::to_string(m.rtt_us.size()) + " round trips, " + std::to_string(m.lost) +
@@ -215,11 +217,13 @@ int main(int argc, char** argv) {
       print_row(what, f->p50_us, f->p99_us,
                 std::to_string(f->count) + " round trips in its last second (reliable)");
     else
-      std::printf("  %-34s %s\n", what, error.c_str());
+      std::printf("  %-38s %s\n", what, error.c_str());
   };
   ddsperf_row("ddsperf ping-pong 12 B", small, small_error);
+  ddsperf_row("ddsperf ping-pong 12 B, waitset mode", small_waitset, waitset_error);
   ddsperf_row("ddsperf ping-pong 614400 B", large, large_error);
   std::fflush(stdout);
-  const bool ok = !sonar_result.rtt_us.empty() && !stereo_result.rtt_us.empty() && small && large;
+  const bool ok = !sonar_result.rtt_us.empty() && !stereo_result.rtt_us.empty() && small &&
+                  small_waitset && large;
   return ok ? 0 : 1;
 }
