@@ -75,6 +75,7 @@ NcursesScreen::NcursesScreen() {
     throw std::runtime_error(std::string("cannot use terminal type '") + (term ? term : "(unset)") +
                              "'");
   }
+  set_escdelay(25);  // Esc closes the help at once, not after ncurses' default second
   cbreak();  // keys one at a time; Ctrl-C still signals, and the signal thread stops the loop
   noecho();
   keypad(stdscr, TRUE);

@@ -68,11 +68,13 @@ class Tmux {
 
 // A script for the pane: runs the dashboard (its pid in `pid_file`), then reports how it
 // exited and whether the terminal is back in cooked mode with echo, and stays for capture.
+// `term` non-empty: the dashboard runs with that TERM.
 std::string write_script(const std::string& dir, const std::string& robot,
-                         const std::string& pid_file) {
+                         const std::string& pid_file, const std::string& term = {}) {
   const std::string path = dir + "/run.sh";
   std::ofstream f(path);
   f << "#!/bin/sh\n"
+    << (term.empty() ? "" : "export TERM=" + term + "\n")
     << "sh -c 'echo $$ > \"$0\"; exec \"$@\"' " << pid_file << " " << program("pioneer-dashboard")
     << " --robot " << robot << " --domain " << test_domain() << " --refresh 4\n"
     << "echo \"dashboard-exit=$?\"\n"
@@ -177,6 +179,22 @@ TEST(DashboardTmux, SigtermStopsItCleanlyAndRestoresTheTerminal) {
   EXPECT_TRUE(has(after, "dashboard-exit=0"));
   EXPECT_TRUE(has(after, "modes: icanon echo"));
   EXPECT_FALSE(has(after, "pioneer-dashboard | robot"));
+}
+
+TEST(DashboardTmux, WorksOnATerminalWithoutColour) {
+  FakeMesh mesh("mono-robot");
+  const std::string dir = temp_dir("dashboard-mono");
+  Tmux tmux(write_script(dir, "mono-robot", dir + "/pid", "vt100"));  // vt100: no colours
+  ASSERT_TRUE(tmux.started());
+  std::string pane = tmux.wait_for_text("7 0.28");
+  SCOPED_TRACE(pane);
+  show(pane);
+  EXPECT_TRUE(has(pane, "pioneer-dashboard | robot mono-robot"));
+  EXPECT_TRUE(has(pane, "DEGRADED"));
+  tmux.keys("q");
+  pane = tmux.wait_for_text("modes:");
+  EXPECT_TRUE(has(pane, "dashboard-exit=0")) << pane;
+  EXPECT_TRUE(has(pane, "modes: icanon echo")) << pane;
 }
 
 }  // namespace
