@@ -33,11 +33,21 @@ bool is_sip(const Bytes& p) {
 class PioneerSimArcos : public ::testing::Test {
  protected:
   // Starts the simulator on a free port (it prints the one it took) in the empty room.
-  void start(const std::string& robot) {
-    sim_ = std::make_unique<ChildProcess>(std::vector<std::string>{
-        pmesh::testing::program("pioneer-sim"), "--headless", "--speed", "2", "--port", "0",
-        "--world", std::string(PMESH_SOURCE_DIR) + "/sim_ode/worlds/empty_room.yaml", "--domain",
-        std::to_string(pmesh::testing::test_domain()), "--robot", robot});
+  void start(const std::string& robot, std::vector<std::string> extra = {}) {
+    std::vector<std::string> argv{pmesh::testing::program("pioneer-sim"),
+                                  "--headless",
+                                  "--speed",
+                                  "2",
+                                  "--port",
+                                  "0",
+                                  "--world",
+                                  std::string(PMESH_SOURCE_DIR) + "/sim_ode/worlds/empty_room.yaml",
+                                  "--domain",
+                                  std::to_string(pmesh::testing::test_domain()),
+                                  "--robot",
+                                  robot};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    sim_ = std::make_unique<ChildProcess>(argv);
     const std::string ready = "pioneer-sim ready: arcos 127.0.0.1:";
     ASSERT_TRUE(sim_->wait_for_output(ready, 60s)) << "stdout:\n"
                                                    << sim_->stdout_text() << "\nstderr:\n"
@@ -190,6 +200,16 @@ TEST_F(PioneerSimArcos, GarbageIsSurvivedAndTheNextClientConnects) {
       [&] { next.send(command_payload(Cmd::Pulse)); }))
       << "the robot kept driving after its client left";
   EXPECT_TRUE(sim_->running());
+}
+
+TEST_F(PioneerSimArcos, SerialSessionOverAPty) {
+  const std::string robot = "arcos-it-pty";
+  const std::string link = pmesh::testing::temp_dir("arcos_it_pty") + "/robot.tty";
+  ASSERT_NO_FATAL_FAILURE(start(robot, {"--pty", link}));
+  TestClient s = TestClient::serial(link);
+  ASSERT_NO_FATAL_FAILURE(handshake(s, robot));
+  ASSERT_TRUE(settles_at(s, 250)) << "no drive over the pty";
+  s.send(command_payload(Cmd::Close, 1));
 }
 
 }  // namespace
