@@ -105,15 +105,20 @@ TEST(Pub, InterruptedWheelCommandsEndWithAStop) {
   }
   ASSERT_TRUE(moving) << pub.stderr_text();
   pub.signal(SIGTERM);
-  ASSERT_EQ(pub.wait(30s), 0) << pub.stderr_text();
+  // Keep taking while pub shuts down: WheelCommands have a lifespan, so a stop left unread in the
+  // reader for long would expire there.
   float last_left = -1, last_right = -1;
-  // Everything that is left: the last command must be the stop.
-  while (reader.take_each(
-             [&](const pmesh_WheelCommand& c, const dds_sample_info_t&) {
-               last_left = c.left_mps;
-               last_right = c.right_mps;
-             },
-             1s) > 0) {
+  auto record = [&](const pmesh_WheelCommand& c, const dds_sample_info_t&) {
+    last_left = c.left_mps;
+    last_right = c.right_mps;
+  };
+  std::optional<int> code;
+  for (int i = 0; i < 600 && !code; ++i) {
+    reader.take_each(record, 50ms);
+    code = pub.wait(0ms);
+  }
+  ASSERT_EQ(code, 0) << pub.stderr_text();
+  while (reader.take_each(record, 300ms) > 0) {
   }
   EXPECT_EQ(last_left, 0.0f);
   EXPECT_EQ(last_right, 0.0f);
