@@ -69,6 +69,21 @@ void Pioneer3at::set_wheel_targets(double left_mps, double right_mps, bool power
   }
 }
 
+void Pioneer3at::set_parked(bool parked) {
+  if (parked == parked_) return;
+  parked_ = parked;
+  std::array<dBodyID, 5> bodies{chassis_, wheels_[0], wheels_[1], wheels_[2], wheels_[3]};
+  for (dBodyID b : bodies) {
+    if (parked) {
+      dBodySetLinearVel(b, 0, 0, 0);
+      dBodySetAngularVel(b, 0, 0, 0);
+      dBodyDisable(b);
+    } else {
+      dBodyEnable(b);
+    }
+  }
+}
+
 double Pioneer3at::left_wheel_speed() const {
   return (dJointGetHingeAngleRate(hinges_[0]) + dJointGetHingeAngleRate(hinges_[1])) / 2 *
          params_.wheel_radius;

@@ -42,6 +42,12 @@ class Pioneer3at {
   double left_wheel_speed() const;
   double right_wheel_speed() const;
 
+  // Parks the robot (its bodies stop being integrated) or wakes it. The solver's motor rows never
+  // hold a wheel perfectly still, so a robot told to stand would creep by a fraction of a
+  // millimetre per second; a real P3-AT's motor controller holds position instead.
+  void set_parked(bool parked);
+  bool parked() const { return parked_; }
+
   Pose2D pose() const;           // true planar pose of the chassis
   double forward_speed() const;  // m/s along the chassis x axis
   void world_velocity(double& vx, double& vy) const;
@@ -56,6 +62,7 @@ class Pioneer3at {
   dBodyID chassis_ = nullptr;
   std::array<dBodyID, 4> wheels_{};  // front-left, rear-left, front-right, rear-right
   std::array<dJointID, 4> hinges_{};
+  bool parked_ = false;
 };
 
 }  // namespace pmesh::sim

@@ -36,6 +36,19 @@ Simulation::Simulation(const WorldSpec& spec, SimConfig config)
 void Simulation::step() {
   const double dt = std::chrono::duration<double>(config_.step).count();
   if (motors_enabled_) targets_ = controller_.tick(dt);
+  // Park a robot that stands still with nothing to do (see Pioneer3at::set_parked); wake it the
+  // moment a wheel has a target again.
+  const bool no_targets = targets_.left_mm_s == 0 && targets_.right_mm_s == 0;
+  if (!no_targets) {
+    at_rest_s_ = 0;
+    robot_.set_parked(false);
+  } else if (!robot_.parked()) {
+    const bool still = std::abs(left_measured_) < 1 && std::abs(right_measured_) < 1 &&
+                       std::abs(robot_.forward_speed()) < 0.002 &&
+                       std::abs(robot_.yaw_rate()) < 0.005;
+    at_rest_s_ = still ? at_rest_s_ + dt : 0;
+    if (at_rest_s_ >= 0.2) robot_.set_parked(true);
+  }
   robot_.set_wheel_targets(targets_.left_mm_s / 1000, targets_.right_mm_s / 1000, motors_enabled_);
   world_.step(dt);
   ++steps_;

@@ -109,6 +109,7 @@ class Simulation : public RobotPort {
   WheelTargets targets_;
   double left_measured_ = 0, right_measured_ = 0;  // mm/s
   StallDetector left_stall_, right_stall_;
+  double at_rest_s_ = 0;  // how long the robot has stood still with zero targets
 };
 
 }  // namespace pmesh::sim

@@ -4,6 +4,7 @@
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <thread>
 
@@ -18,6 +20,8 @@
 #include "idl/runtime/reader.h"
 #include "services/sip_bridge/arcos/command.h"
 #include "services/sip_bridge/arcos/packet.h"
+#include "services/sip_bridge/arcos/packet_parser.h"
+#include "services/sip_bridge/arcos/sip.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_environment.h"
 
@@ -111,6 +115,23 @@ class ArcosClient {
   }
   ~ArcosClient() { ::close(fd_); }
   bool connected() const { return connected_; }
+  // Reads what arrived within `wait` and returns the standard SIPs among it.
+  std::vector<arcos::StandardSip> read_sips(std::chrono::milliseconds wait) {
+    std::vector<arcos::StandardSip> sips;
+    const auto until = std::chrono::steady_clock::now() + wait;
+    while (std::chrono::steady_clock::now() < until) {
+      pollfd pfd{fd_, POLLIN, 0};
+      if (::poll(&pfd, 1, 20) <= 0) continue;
+      uint8_t buf[4096];
+      const ssize_t n = ::read(fd_, buf, sizeof buf);
+      if (n <= 0) break;
+      parser_.feed(std::span<const uint8_t>(buf, static_cast<size_t>(n)));
+      while (auto payload = parser_.next()) {
+        if (auto sip = arcos::decode_sip(*payload)) sips.push_back(*sip);
+      }
+    }
+    return sips;
+  }
   void send(const std::vector<uint8_t>& payload) {
     const auto packet = arcos::frame_packet(payload);
     ASSERT_EQ(::write(fd_, packet.data(), packet.size()), static_cast<ssize_t>(packet.size()));
@@ -119,6 +140,7 @@ class ArcosClient {
  private:
   int fd_ = -1;
   bool connected_ = false;
+  arcos::PacketParser parser_;
 };
 
 TEST(PioneerSim, AnArcosClientDrivesItAndTheTruthShowsIt) {
@@ -137,6 +159,18 @@ TEST(PioneerSim, AnArcosClientDrivesItAndTheTruthShowsIt) {
     std::this_thread::sleep_for(50ms);
   }
   client.send(arcos::command_payload(arcos::Cmd::Open));
+  // Standing in the middle of the 6 m room facing the east wall (inner face at x = 3 m): the
+  // forward sonars, 0.245 m ahead of the centre, read about 2.755 m.
+  std::map<int, int> sonar_mm;
+  for (int i = 0; i < 20 && (sonar_mm.count(3) == 0 || sonar_mm.count(4) == 0); ++i) {
+    for (const auto& sip : client.read_sips(200ms)) {
+      for (const auto& r : sip.sonars)
+        sonar_mm[r.index] = r.range;
+    }
+  }
+  ASSERT_TRUE(sonar_mm.count(3) && sonar_mm.count(4));
+  EXPECT_NEAR(sonar_mm[3], 2755, 0.05 * 2755);
+  EXPECT_NEAR(sonar_mm[4], 2755, 0.05 * 2755);
   client.send(arcos::command_payload(arcos::Cmd::Enable, 1));
   client.send(arcos::command_payload(arcos::Cmd::Vel, 300));
   // Keep the watchdog fed while waiting for the robot to reach speed.
@@ -147,6 +181,12 @@ TEST(PioneerSim, AnArcosClientDrivesItAndTheTruthShowsIt) {
   }
   EXPECT_NEAR(t.v, 0.3, 0.015);
   EXPECT_GT(t.x, 0.3);
+  // The SIPs say so too: moving, wheels near 300 mm/s.
+  const auto sips = client.read_sips(300ms);
+  ASSERT_FALSE(sips.empty());
+  EXPECT_TRUE(sips.back().moving);
+  EXPECT_NEAR(sips.back().left_vel, 300, 20);
+  EXPECT_NEAR(sips.back().right_vel, 300, 20);
   client.send(arcos::command_payload(arcos::Cmd::Vel, 0));
   sim.signal(SIGTERM);
   const auto code = sim.wait(30s);

@@ -227,6 +227,16 @@ TEST(Simulation, DisabledMotorsDoNotMoveAndStopRampsDown) {
   EXPECT_LT(std::abs(sim.truth_state().forward_speed), 0.01);
 }
 
+TEST(Simulation, AStandingRobotStaysPut) {
+  Simulation sim(open_floor());
+  sim.run_for(30.0);
+  const TruthState s = sim.truth_state();
+  EXPECT_LT(std::hypot(s.pose.x - sim.start_pose().x, s.pose.y - sim.start_pose().y), 0.001);
+  const RobotTelemetry t = sim.take_telemetry();
+  EXPECT_LT(std::hypot(t.odom_x_mm, t.odom_y_mm), 1.0);
+  EXPECT_FALSE(t.moving);
+}
+
 TEST(Simulation, SetoResetsTheOdometryNotTheTruth) {
   Simulation sim(open_floor());
   sim.set_velocity(300);
