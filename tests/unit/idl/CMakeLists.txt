@@ -15,3 +15,13 @@ pmesh_add_unit_test(idl_qos_test
 pmesh_add_unit_test(pmesh_topic_rate_test
   SOURCES rate_meter_test.cc
   LIBS pmesh_topic_tool)
+
+# The JSON tests again under valgrind: decoding (also decoding that fails half-way) must free every
+# sequence it allocated. No DDS in them, so no suppressions.
+find_program(PMESH_VALGRIND valgrind)
+if(PMESH_VALGRIND)
+  add_test(NAME idl_json_leak_check
+           COMMAND ${PMESH_VALGRIND} --leak-check=full --errors-for-leak-kinds=definite,indirect,possible
+                   --error-exitcode=1 --quiet $<TARGET_FILE:idl_json_test>)
+  set_tests_properties(idl_json_leak_check PROPERTIES LABELS "unit;valgrind" TIMEOUT 120)
+endif()

@@ -98,7 +98,7 @@ TEST(JsonErrors, MalformedTextSaysWhere) {
 
 TEST(JsonErrors, HalfDecodedSampleDoesNotLeak) {
   // The error comes after the first sequence was allocated; the sample still frees it (the leak
-  // check run under valgrind would see it otherwise).
+  // check idl_json_leak_check, this test binary under valgrind, would see it otherwise).
   EXPECT_THROW(
       sample_from_json<pmesh_StereoFrame>(parse_json_text(R"({"left": "AAAA", "right": 5})")),
       JsonError);
