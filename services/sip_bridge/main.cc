@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdio>
 
 #include "idl/service/service_context.h"
 #include "services/sip_bridge/sip_bridge.h"
@@ -26,6 +27,12 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.05, 60.0));
   CLI11_PARSE(app, argc, argv);
+  try {
+    (void)pmesh::sip_bridge::make_link(link);  // flag errors before joining the mesh
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sip-bridge: %s\n", e.what());
+    return 2;
+  }
 
   return pmesh::run_service("sip-bridge", common, [&](pmesh::ServiceContext& ctx) {
     pmesh::sip_bridge::BridgeConfig config;
