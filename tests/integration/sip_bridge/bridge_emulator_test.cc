@@ -204,6 +204,30 @@ TEST(BridgeWithEmulator, SerialLinkOverAPseudoTerminal) {
       << logs(*bridge);
 }
 
+TEST(BridgeWithEmulator, BridgeKilledOnTheSerialLineFindsTheRobotLeftOpenAndResyncs) {
+  const std::string robot = "bridge-emu-left-open";
+  const std::string link = pmesh::testing::temp_dir("bridge-pty-left-open") + "/robot-tty";
+  sim::ArcosServerConfig config;
+  config.pty_link = link;
+  RobotEmulator emulator(config);
+  Participant participant(pmesh::testing::test_participant_config(robot));
+  MeshObserver mesh(participant, robot);
+  {
+    auto first = start_bridge(robot, {"--serial", link});
+    ASSERT_TRUE(mesh.wait_until([&] { return mesh.state.link == pmesh_LINK_CONNECTED; }, 20s))
+        << logs(*first);
+    first->signal(SIGKILL);  // no CLOSE: the robot stays open, as after a crash or a pulled cable
+    first->wait(5000ms);
+  }
+  ASSERT_TRUE(emulator.client_open());
+  auto second = start_bridge(robot, {"--serial", link});
+  const uint64_t scans = mesh.scan_count;
+  ASSERT_TRUE(mesh.wait_until(
+      [&] { return mesh.state.link == pmesh_LINK_CONNECTED && mesh.scan_count > scans + 3; }, 20s))
+      << logs(*second);
+  EXPECT_NE(logs(*second).find("left open"), std::string::npos) << logs(*second);
+}
+
 TEST(BridgeWithEmulator, SigtermStopsTheRobotAndClosesTheSession) {
   const std::string robot = "bridge-emu-sigterm";
   RobotEmulator emulator;
