@@ -3,6 +3,7 @@
 #include <termios.h>
 
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "services/sip_bridge/arcos/command.h"
@@ -41,6 +42,9 @@ struct Link {
 class ArcosServer::Impl {
  public:
   Impl(ArcosServerConfig config, RobotPort& robot) : config_(std::move(config)), robot_(robot) {
+    if (config_.sip_period.count() <= 0) {
+      throw std::invalid_argument("ARCOS server: the SIP period must be positive");
+    }
     listener_ = internal::open_listener(config_.bind_address, config_.port);
     port_ = internal::bound_port(listener_.get());
     if (!config_.pty_link.empty()) {

@@ -52,8 +52,9 @@ struct ArcosServerStats {
 
 class ArcosServer {
  public:
-  ArcosServer(ArcosServerConfig config,
-              RobotPort& robot);  // binds; throws naming the address on failure
+  // Binds; throws std::runtime_error naming the address (or the pty step) on failure, and
+  // std::invalid_argument for a SIP period that is not positive.
+  ArcosServer(ArcosServerConfig config, RobotPort& robot);
   ~ArcosServer();
   ArcosServer(const ArcosServer&) = delete;
   ArcosServer& operator=(const ArcosServer&) = delete;

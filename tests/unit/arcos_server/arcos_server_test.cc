@@ -138,6 +138,9 @@ TEST_F(ArcosServerTest, BindFailureNamesTheAddress) {
   ArcosServerConfig bad = config_;
   bad.bind_address = "not-an-address";
   EXPECT_THROW(ArcosServer(bad, robot_), std::runtime_error);
+  ArcosServerConfig no_period = config_;
+  no_period.sip_period = std::chrono::nanoseconds(0);
+  EXPECT_THROW(ArcosServer(no_period, robot_), std::invalid_argument);
 }
 
 TEST_F(ArcosServerTest, Handshake) {
