@@ -142,8 +142,9 @@ void Layout::draw_help(Screen& screen) {
   const int left = std::max(0, (screen.cols() - w) / 2);
   Canvas box(screen, top, left, h, w);
   box.clear();
-  const std::string edge =
-      "+" + std::string(static_cast<std::size_t>(std::max(0, w - 2)), '-') + "+";
+  std::string edge(static_cast<std::size_t>(std::max(2, w)), '-');
+  edge.front() = '+';
+  edge.back() = '+';
   box.put(0, 0, edge, Attr::Title);
   box.put(0, 2, " Help ", Attr::Title);
   Canvas inside(box, 1, 2, h - 2, w - 4);  // keeps long lines off the right edge

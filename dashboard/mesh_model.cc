@@ -62,15 +62,17 @@ const char* topic_name(MeshTopic topic) {
 }
 
 MeshModel::RobotRecord& MeshModel::record(std::string_view robot, MeshTopic topic,
-                                          uint64_t writer_id, uint64_t seq, int64_t received_ns) {
+                                          uint64_t writer_id, uint64_t seq, int64_t stamp_ns,
+                                          int64_t received_ns) {
   auto it = robots_.find(robot);
   if (it == robots_.end()) it = robots_.emplace(std::string(robot), RobotRecord{}).first;
-  it->second.health[slot(topic)].on_sample(writer_id, seq, received_ns);
+  it->second.health[slot(topic)].on_sample(writer_id, seq, received_ns, stamp_ns);
   return it->second;
 }
 
 void MeshModel::on_sample(const pmesh_SonarScan& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(text_of(s.robot), MeshTopic::SonarScan, writer_id, s.seq, received_ns);
+  auto& r =
+      record(text_of(s.robot), MeshTopic::SonarScan, writer_id, s.seq, s.stamp_ns, received_ns);
   SonarData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.min_range_m = finite(s.min_range_m);
@@ -85,7 +87,8 @@ void MeshModel::on_sample(const pmesh_SonarScan& s, int64_t received_ns, uint64_
 }
 
 void MeshModel::on_sample(const pmesh_StereoObstacle& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(text_of(s.robot), MeshTopic::StereoObstacle, writer_id, s.seq, received_ns);
+  auto& r = record(text_of(s.robot), MeshTopic::StereoObstacle, writer_id, s.seq, s.stamp_ns,
+                   received_ns);
   StereoData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.obstacle = s.obstacle;
@@ -99,7 +102,8 @@ void MeshModel::on_sample(const pmesh_StereoObstacle& s, int64_t received_ns, ui
 }
 
 void MeshModel::on_sample(const pmesh_ControllerTrace& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(text_of(s.robot), MeshTopic::ControllerTrace, writer_id, s.seq, received_ns);
+  auto& r = record(text_of(s.robot), MeshTopic::ControllerTrace, writer_id, s.seq, s.stamp_ns,
+                   received_ns);
   TraceData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.left_front_m = finite(s.left_front_m);
@@ -120,7 +124,8 @@ void MeshModel::on_sample(const pmesh_ControllerTrace& s, int64_t received_ns, u
 }
 
 void MeshModel::on_sample(const pmesh_WheelCommand& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(text_of(s.robot), MeshTopic::WheelCommand, writer_id, s.seq, received_ns);
+  auto& r =
+      record(text_of(s.robot), MeshTopic::WheelCommand, writer_id, s.seq, s.stamp_ns, received_ns);
   CommandData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.left_mps = finite(s.left_mps);
@@ -130,7 +135,8 @@ void MeshModel::on_sample(const pmesh_WheelCommand& s, int64_t received_ns, uint
 }
 
 void MeshModel::on_sample(const pmesh_RobotState& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(text_of(s.robot), MeshTopic::RobotState, writer_id, s.seq, received_ns);
+  auto& r =
+      record(text_of(s.robot), MeshTopic::RobotState, writer_id, s.seq, s.stamp_ns, received_ns);
   StateData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.link = s.link;
@@ -160,7 +166,8 @@ void MeshModel::on_sample(const pmesh_RobotState& s, int64_t received_ns, uint64
 }
 
 void MeshModel::on_sample(const pmesh_SimTruth& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(text_of(s.robot), MeshTopic::SimTruth, writer_id, s.seq, received_ns);
+  auto& r =
+      record(text_of(s.robot), MeshTopic::SimTruth, writer_id, s.seq, s.stamp_ns, received_ns);
   TruthData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.sim_time_s = std::isfinite(s.sim_time_s) ? s.sim_time_s : 0.0;
@@ -177,7 +184,8 @@ void MeshModel::on_sample(const pmesh_SimTruth& s, int64_t received_ns, uint64_t
 }
 
 void MeshModel::on_sample(const pmesh_ServiceStatus& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(text_of(s.robot), MeshTopic::ServiceStatus, writer_id, s.seq, received_ns);
+  auto& r =
+      record(text_of(s.robot), MeshTopic::ServiceStatus, writer_id, s.seq, s.stamp_ns, received_ns);
   ServiceData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.service = std::string(text_of(s.service));
@@ -250,7 +258,7 @@ RobotView MeshModel::view(const std::string& robot, int64_t now_ns) const {
     auto& row = v.health[i];
     row.seen = h.last_received_ns() != 0;
     row.rate_hz = h.rate_hz(now_ns);
-    row.age_s = row.seen ? std::max(0.0, (now_ns - h.last_received_ns()) * 1e-9) : 0.0;
+    row.age_s = row.seen ? h.age_s(now_ns) : 0.0;
     row.received = h.received();
     row.lost = h.lost();
   }

@@ -66,7 +66,7 @@ class MeshModel {
   };
 
   RobotRecord& record(std::string_view robot, MeshTopic topic, uint64_t writer_id, uint64_t seq,
-                      int64_t received_ns);
+                      int64_t stamp_ns, int64_t received_ns);
 
   std::map<std::string, RobotRecord, std::less<>> robots_;
   std::array<ReaderCounters, kTopicCount> readers_{};

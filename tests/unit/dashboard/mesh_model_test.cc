@@ -51,7 +51,10 @@ TEST(MeshModel, AnOldSourceStampMakesDataStaleEvenWhenItJustArrived) {
   // A transient-local sample from a writer that went quiet long ago.
   MeshModel model;
   model.on_sample(testing::robot_state("r", 0, 0, 1, kT0 - 10 * kSecond), kT0);
-  EXPECT_TRUE(model.view("r", kT0).state->fresh.stale);
+  const RobotView v = model.view("r", kT0);
+  EXPECT_TRUE(v.state->fresh.stale);
+  EXPECT_NEAR(v.state->fresh.age_s, 10.0, 1e-6);
+  EXPECT_NEAR(row_of(v, MeshTopic::RobotState).age_s, 10.0, 1e-6);
 }
 
 TEST(MeshModel, CountsSequenceGapsPerWriterAsLost) {
