@@ -11,6 +11,7 @@ add_library(pmesh_stereo STATIC
   debug_images.cc
   disparity_accuracy.cc
   front_distance_estimator.cc
+  internal/window_norms.cc
   rectifier.cc
   stereo_calibration.cc
   stereo_pipeline.cc
@@ -20,7 +21,8 @@ add_library(pmesh_stereo STATIC
 target_include_directories(pmesh_stereo PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pmesh_stereo PUBLIC ${OpenCV_LIBS})
 # The matcher's inner loop wants full optimisation even in other build types; portable flags only.
-target_compile_options(pmesh_stereo PRIVATE -O3)
+# -fno-math-errno lets sqrt vectorise; it changes nothing else (the library never reads errno).
+target_compile_options(pmesh_stereo PRIVATE -O3 -fno-math-errno)
 
 add_executable(stereo-calibrate stereo_calibrate_main.cc)
 target_link_libraries(stereo-calibrate PRIVATE pmesh_stereo CLI11::CLI11)

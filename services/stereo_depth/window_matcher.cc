@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "services/stereo_depth/internal/correlate.h"
+#include "services/stereo_depth/internal/window_norms.h"
 
 namespace pmesh::stereo {
 namespace {
@@ -29,8 +30,8 @@ struct WindowMatcher::Level {
   bool zero_mean = false;
   cv::Mat padded;    // CV_32F, height x (width + kPad)
   cv::Mat inv_norm;  // CV_32F, height x width
-  cv::Mat sum, sqsum, tmp;
-  cv::Mat flat_mask;
+  std::vector<int> int_scratch;
+  std::vector<float> float_scratch;
 
   const float* row(int y) const { return padded.ptr<float>(y); }
   std::size_t stride() const { return padded.step1(); }
@@ -51,20 +52,8 @@ struct WindowMatcher::Level {
     cv::Mat roi = padded.colRange(0, width);
     gray.convertTo(roi, CV_32F);
     if (!with_norms) return;
-    // Unnormalised box sums over 8-bit input are exact integer sums.
-    cv::boxFilter(gray, sum, CV_32F, cv::Size(n, n), cv::Point(-1, -1), false,
-                  cv::BORDER_REPLICATE);
-    cv::sqrBoxFilter(gray, sqsum, CV_32F, cv::Size(n, n), cv::Point(-1, -1), false,
-                     cv::BORDER_REPLICATE);
-    if (zero_mean) {
-      cv::multiply(sum, sum, tmp, 1.0 / (n * n));
-      cv::subtract(sqsum, tmp, sqsum);
-    }
-    cv::compare(sqsum, min_norm2(), flat_mask, cv::CMP_LT);
-    cv::max(sqsum, min_norm2(), sqsum);
-    cv::sqrt(sqsum, sqsum);
-    cv::divide(1.0, sqsum, inv_norm);
-    inv_norm.setTo(0, flat_mask);
+    internal::window_inverse_norms(gray, n, zero_mean, min_norm2(), inv_norm, int_scratch,
+                                   float_scratch);
   }
 
   // Copies the window around (x, y) into w; returns its squared norm (after the mean is removed
@@ -230,8 +219,6 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
                            bool forward, float& disparity, int& integer_disparity, float& score) {
   const int h = source.h;
   score = -2;
-  const float norm2_probe = 0;
-  (void)norm2_probe;
   const int* coarse = nullptr;
   int coarse_count = 0;
   if (coarse_source != nullptr) {

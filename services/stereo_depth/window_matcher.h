@@ -34,7 +34,7 @@ struct MatcherOptions {
   bool lr_check = false;
   float lr_tolerance = 1.0f;  // pixels
   bool coarse_to_fine = false;
-  int coarse_candidates = 3;  // coarse disparities refined at full resolution
+  int coarse_candidates = 1;  // coarse disparities refined at full resolution
   int fine_radius = 3;        // full-resolution pixels searched around each coarse candidate
 };
 

@@ -51,18 +51,22 @@ const Pair& pair() {
   return p;
 }
 
-enum Mode { kPublished, kNcc, kNccSubpixelLr, kBest, kBestNoCoarse };
+enum Mode { kPublished, kNcc, kNccSubpixelLr, kBest, kBestNoCoarse, kBestStrongEdges };
 
 PipelineOptions options(Mode mode) {
   PipelineOptions o;
   o.matcher.max_disparity = kMaxDisparity;
-  if (mode != kPublished) o.matcher.zero_mean = true;
-  if (mode == kNccSubpixelLr || mode == kBest || mode == kBestNoCoarse) {
-    o.matcher.subpixel = true;
-    o.matcher.lr_check = true;
+  if (mode == kBestStrongEdges) {
+    // The best mode with Canny 60/180: fewer, stronger contours.
+    o.contours.canny_low = 60;
+    o.contours.canny_high = 180;
+    mode = kBest;
   }
+  o.matcher.zero_mean = mode != kPublished;
+  o.matcher.subpixel = o.matcher.lr_check =
+      mode == kNccSubpixelLr || mode == kBest || mode == kBestNoCoarse;
   if (mode == kBest || mode == kBestNoCoarse) o.contours.max_edge_slope = 2.0;
-  if (mode == kBest) o.matcher.coarse_to_fine = true;
+  o.matcher.coarse_to_fine = mode == kBest;
   return o;
 }
 
@@ -97,6 +101,7 @@ BENCHMARK(BM_Pipeline)
     ->Arg(kNccSubpixelLr)
     ->Arg(kBestNoCoarse)
     ->Arg(kBest)
+    ->Arg(kBestStrongEdges)
     ->Unit(benchmark::kMillisecond);
 
 void BM_StereoBM(benchmark::State& state) {

@@ -1,0 +1,17 @@
+// Inverse norms of the N x N window around every pixel of an 8-bit image, in one pass: running
+// integer column sums of I and I^2 (exact), a sliding sum along the row, then 1 / sqrt of the
+// (zero-mean) energy in a loop the compiler vectorises. Pixels whose window does not fit, or
+// whose energy is under `min_norm2` (flat windows), get 0.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace pmesh::stereo::internal {
+
+void window_inverse_norms(const cv::Mat& gray, int n, bool zero_mean, float min_norm2,
+                          cv::Mat& inv_norm, std::vector<int>& scratch,
+                          std::vector<float>& row_scratch);
+
+}  // namespace pmesh::stereo::internal
