@@ -142,7 +142,7 @@ void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
   levels_[0].prepare(left, n, options_.zero_mean, lr);
   levels_[1].prepare(right, n, options_.zero_mean, true);
   if (options_.coarse_to_fine) {
-    const int nc = (n / 2) | 1;
+    const int nc = options_.coarse_window > 0 ? options_.coarse_window : (n / 2) | 1;
     cv::Mat half_left, half_right;
     cv::pyrDown(left, half_left);
     cv::pyrDown(right, half_right);

@@ -36,6 +36,7 @@ struct MatcherOptions {
   bool coarse_to_fine = false;
   int coarse_candidates = 1;  // coarse disparities refined at full resolution
   int fine_radius = 3;        // full-resolution pixels searched around each coarse candidate
+  int coarse_window = 0;      // window at half resolution, odd; 0: about half the full window
 };
 
 struct Match {
