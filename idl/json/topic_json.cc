@@ -6,12 +6,12 @@
 namespace pmesh::json {
 
 template <typename T>
-nlohmann::json sample_to_json(const T& sample) {
+nlohmann::ordered_json sample_to_json(const T& sample) {
   return internal::encode_value(sample);
 }
 
 template <typename T>
-void fill_from_json(const nlohmann::json& json, OwnedSample<T>& out) {
+void fill_from_json(const nlohmann::ordered_json& json, OwnedSample<T>& out) {
   const std::string_view type = TopicTraits<T>::name;
   if (!json.is_object()) {
     throw JsonError(std::string(type) + ": expected a JSON object, got " + json.type_name());
@@ -22,26 +22,26 @@ void fill_from_json(const nlohmann::json& json, OwnedSample<T>& out) {
 }
 
 template <typename T>
-OwnedSample<T> sample_from_json(const nlohmann::json& json) {
+OwnedSample<T> sample_from_json(const nlohmann::ordered_json& json) {
   OwnedSample<T> out;
   fill_from_json(json, out);
   return out;
 }
 
-nlohmann::json parse_json_text(std::string_view text) {
+nlohmann::ordered_json parse_json_text(std::string_view text) {
   try {
-    return nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
+    return nlohmann::ordered_json::parse(text.begin(), text.end());
+  } catch (const nlohmann::ordered_json::parse_error& e) {
     // nlohmann's message already says "at line L, column C"; the byte offset helps with long
     // one-line samples.
     throw JsonError("malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
   }
 }
 
-#define PMESH_INSTANTIATE(T)                                               \
-  template nlohmann::json sample_to_json<T>(const T&);                     \
-  template void fill_from_json<T>(const nlohmann::json&, OwnedSample<T>&); \
-  template OwnedSample<T> sample_from_json<T>(const nlohmann::json&)
+#define PMESH_INSTANTIATE(T)                                                       \
+  template nlohmann::ordered_json sample_to_json<T>(const T&);                     \
+  template void fill_from_json<T>(const nlohmann::ordered_json&, OwnedSample<T>&); \
+  template OwnedSample<T> sample_from_json<T>(const nlohmann::ordered_json&)
 
 PMESH_INSTANTIATE(pmesh_SonarScan);
 PMESH_INSTANTIATE(pmesh_RobotState);

@@ -91,7 +91,7 @@ TopicEntry make_entry() {
         return std::make_unique<TypedWriter<T>>(p, std::move(q));
       },
       .to_json = [](const void* sample) { return sample_to_json(*static_cast<const T*>(sample)); },
-      .from_json = [](const nlohmann::json& j) -> std::unique_ptr<AnySample> {
+      .from_json = [](const nlohmann::ordered_json& j) -> std::unique_ptr<AnySample> {
         return std::make_unique<TypedSample<T>>(sample_from_json<T>(j));
       },
   };

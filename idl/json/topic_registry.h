@@ -77,9 +77,9 @@ struct TopicEntry {
   const dds_topic_descriptor_t* descriptor;
   std::function<std::unique_ptr<AnyReader>(Participant&, ReaderOptions)> create_reader;
   std::function<std::unique_ptr<AnyWriter>(Participant&, std::optional<QosSettings>)> create_writer;
-  std::function<nlohmann::json(const void* sample)> to_json;
+  std::function<nlohmann::ordered_json(const void* sample)> to_json;
   // Throws JsonError naming the field that is wrong.
-  std::function<std::unique_ptr<AnySample>(const nlohmann::json&)> from_json;
+  std::function<std::unique_ptr<AnySample>(const nlohmann::ordered_json&)> from_json;
 
   // The topic's profile (DESIGN.md's table) before any override.
   QosSettings default_qos() const { return pmesh::default_qos(qos_kind, nominal_period); }

@@ -24,7 +24,7 @@ namespace pmesh::json::internal {
 class Decoder {
  public:
   // `path` is where `object` sits in the sample ("" for the sample itself, "readings[2]", ...).
-  Decoder(const nlohmann::json& object, std::string_view type, std::string path)
+  Decoder(const nlohmann::ordered_json& object, std::string_view type, std::string path)
       : object_(object), type_(type), path_(std::move(path)) {}
 
   template <typename F>
@@ -80,7 +80,7 @@ class Decoder {
   }
 
   template <typename F>
-  void decode_value(const nlohmann::json& j, F& value, const std::string& path) const {
+  void decode_value(const nlohmann::ordered_json& j, F& value, const std::string& path) const {
     if constexpr (std::is_same_v<F, bool>) {
       if (!j.is_boolean()) fail(path, "expected true or false, got " + describe(j));
       value = j.template get<bool>();
@@ -117,7 +117,7 @@ class Decoder {
     return path_.empty() ? std::string(name) : path_ + "." + name;
   }
 
-  static std::string describe(const nlohmann::json& j) {
+  static std::string describe(const nlohmann::ordered_json& j) {
     std::string text = j.dump();
     if (text.size() > 40) text = text.substr(0, 37) + "...";
     return std::string(j.type_name()) + " " + text;
@@ -132,7 +132,7 @@ class Decoder {
   }
 
   template <typename F>
-  void decode_integer(const nlohmann::json& j, F& value, const std::string& path) const {
+  void decode_integer(const nlohmann::ordered_json& j, F& value, const std::string& path) const {
     using Limits = std::numeric_limits<F>;
     const std::string range =
         "(" + std::to_string(+Limits::min()) + ".." + std::to_string(+Limits::max()) + ")";
@@ -159,7 +159,7 @@ class Decoder {
   }
 
   template <typename F>
-  void decode_floating(const nlohmann::json& j, F& value, const std::string& path) const {
+  void decode_floating(const nlohmann::ordered_json& j, F& value, const std::string& path) const {
     if (j.is_string()) {
       const auto& s = j.template get_ref<const std::string&>();
       if (s == "nan")
@@ -181,7 +181,7 @@ class Decoder {
   }
 
   template <typename F>
-  void decode_enum(const nlohmann::json& j, F& value, const std::string& path) const {
+  void decode_enum(const nlohmann::ordered_json& j, F& value, const std::string& path) const {
     std::string names;
     for (const auto& e : enum_names(value))
       names += (names.empty() ? "" : ", ") + std::string(e.name);
@@ -207,7 +207,7 @@ class Decoder {
     fail(path, "expected one of " + names + ", got " + describe(j));
   }
 
-  const nlohmann::json& object_;
+  const nlohmann::ordered_json& object_;
   std::string_view type_;
   std::string path_;
   std::vector<const char*> known_;

@@ -21,11 +21,11 @@
 namespace pmesh::json::internal {
 
 template <typename F>
-nlohmann::json encode_value(const F& value);
+nlohmann::ordered_json encode_value(const F& value);
 
 class Encoder {
  public:
-  explicit Encoder(nlohmann::json& out) : out_(out) {}
+  explicit Encoder(nlohmann::ordered_json& out) : out_(out) {}
 
   template <typename F>
   void field(const char* name, const F& value) {
@@ -37,7 +37,7 @@ class Encoder {
     if constexpr (is_octet_sequence_v<Seq>) {
       out_[name] = base64_encode(std::span<const uint8_t>(seq._buffer, seq._length));
     } else {
-      nlohmann::json array = nlohmann::json::array();
+      nlohmann::ordered_json array = nlohmann::ordered_json::array();
       for (const auto& element : elements_of(seq))
         array.push_back(encode_value(element));
       out_[name] = std::move(array);
@@ -45,10 +45,10 @@ class Encoder {
   }
 
  private:
-  nlohmann::json& out_;
+  nlohmann::ordered_json& out_;
 };
 
-inline nlohmann::json encode_floating(double value, bool is_float) {
+inline nlohmann::ordered_json encode_floating(double value, bool is_float) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   if (!is_float) return value;
@@ -62,7 +62,7 @@ inline nlohmann::json encode_floating(double value, bool is_float) {
 }
 
 template <typename F>
-nlohmann::json encode_value(const F& value) {
+nlohmann::ordered_json encode_value(const F& value) {
   if constexpr (std::is_same_v<F, bool>) {
     return value;
   } else if constexpr (std::is_enum_v<F>) {
@@ -77,7 +77,7 @@ nlohmann::json encode_value(const F& value) {
   } else if constexpr (is_bounded_string_v<F>) {
     return std::string(text_of(value));
   } else {
-    nlohmann::json object = nlohmann::json::object();
+    nlohmann::ordered_json object = nlohmann::ordered_json::object();
     Encoder encoder(object);
     visit_fields(encoder, const_cast<F&>(value));  // the encoder only reads
     return object;

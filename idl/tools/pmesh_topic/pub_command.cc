@@ -45,7 +45,7 @@ CLI::App* add_pub_command(CLI::App& app, PubOptions& options) {
 int run_pub(const ToolContext& context, const PubOptions& options) {
   const auto& entry = require_topic(options.topic);
   // All input errors before joining the mesh.
-  const nlohmann::json j = json::parse_json_text(json_text(options.json));
+  const nlohmann::ordered_json j = json::parse_json_text(json_text(options.json));
   auto sample = entry.from_json(j);
   const bool fresh_stamps = sample->stamp_ns() == 0;
   const uint64_t count = options.count.value_or(options.rate_hz > 0 ? 0 : 1);
@@ -93,7 +93,7 @@ int run_pub(const ToolContext& context, const PubOptions& options) {
   if (interrupted && entry.name == "WheelCommand" && options.rate_hz > 0) {
     // Whoever was driving by hand let go: stop the robot rather than let it coast on the last
     // command until the bridge notices the commands are stale.
-    nlohmann::json stop = j;
+    nlohmann::ordered_json stop = j;
     stop["left_mps"] = 0.0;
     stop["right_mps"] = 0.0;
     auto stop_sample = entry.from_json(stop);

@@ -53,13 +53,13 @@ int main() {
     const auto* entry = pmesh::json::find_topic("StereoFrame");
     auto any_writer = entry->create_writer(participant, std::nullopt);
     auto any_reader = entry->create_reader(participant, {});
-    auto frame =
-        entry->from_json(nlohmann::json{{"left", "AAECAw=="}, {"right", "BAUGBw=="}, {"width", 2}});
+    auto frame = entry->from_json(
+        nlohmann::ordered_json{{"left", "AAECAw=="}, {"right", "BAUGBw=="}, {"width", 2}});
     any_writer->write(*frame);
     any_reader->take_each([&](const pmesh::json::SampleView& v) { (void)entry->to_json(v.data); },
                           200ms);
     try {
-      (void)entry->from_json(nlohmann::json{{"left", "AAECAw=="}, {"right", 5}});
+      (void)entry->from_json(nlohmann::ordered_json{{"left", "AAECAw=="}, {"right", 5}});
     } catch (const pmesh::json::JsonError&) {
     }
   }

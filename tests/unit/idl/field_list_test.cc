@@ -113,14 +113,14 @@ TEST(TopicRegistry, HasEveryTopicOnceWithItsTraits) {
 TEST(TopicRegistry, JsonThroughTheErasedInterface) {
   const auto* entry = find_topic("WheelCommand");
   ASSERT_NE(entry, nullptr);
-  auto sample = entry->from_json(nlohmann::json{{"left_mps", 0.25}, {"source", "hand"}});
+  auto sample = entry->from_json(nlohmann::ordered_json{{"left_mps", 0.25}, {"source", "hand"}});
   EXPECT_EQ(sample->seq(), 0u);
   sample->stamp_ns() = 42;
   const auto back = entry->to_json(sample->data());
   EXPECT_EQ(back["left_mps"], 0.25);
   EXPECT_EQ(back["source"], "hand");
   EXPECT_EQ(back["stamp_ns"], 42);
-  EXPECT_THROW(entry->from_json(nlohmann::json{{"left", 1}}), JsonError);
+  EXPECT_THROW(entry->from_json(nlohmann::ordered_json{{"left", 1}}), JsonError);
 }
 
 }  // namespace

@@ -66,16 +66,16 @@ TEST(JsonErrors, BoundsOfStringsAndSequences) {
       error_of<pmesh_WheelCommand>(R"({"robot": "a-robot-name-that-is-far-too-long-to-fit"})"),
       HasSubstr(
           "WheelCommand: field 'robot': string of 40 characters is longer than its bound 31"));
-  nlohmann::json scan{{"readings", nlohmann::json::array()}};
+  nlohmann::ordered_json scan{{"readings", nlohmann::ordered_json::array()}};
   for (int i = 0; i < 33; ++i)
-    scan["readings"].push_back(nlohmann::json::object());
+    scan["readings"].push_back(nlohmann::ordered_json::object());
   EXPECT_THAT(error_of<pmesh_SonarScan>(scan.dump()),
               HasSubstr("SonarScan: field 'readings': 33 elements is more than its bound 32"));
   // Exactly at the bounds is fine.
   scan["readings"].erase(0);
   EXPECT_NO_THROW(sample_from_json<pmesh_SonarScan>(scan));
-  EXPECT_NO_THROW(
-      sample_from_json<pmesh_WheelCommand>(nlohmann::json{{"robot", std::string(31, 'r')}}));
+  EXPECT_NO_THROW(sample_from_json<pmesh_WheelCommand>(
+      nlohmann::ordered_json{{"robot", std::string(31, 'r')}}));
 }
 
 TEST(JsonErrors, EnumsAndBase64) {

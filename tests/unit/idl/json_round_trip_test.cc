@@ -19,7 +19,7 @@ TYPED_TEST_SUITE(JsonRoundTrip, TopicTypes);
 
 TYPED_TEST(JsonRoundTrip, DecodeOfEncodeIsFieldEqual) {
   const auto original = testing::make_sample<TypeParam>("round-trip", 3);
-  const nlohmann::json encoded = sample_to_json(*original);
+  const nlohmann::ordered_json encoded = sample_to_json(*original);
   const auto decoded = sample_from_json<TypeParam>(encoded);
   testing::expect_equal(*original, *decoded, std::string(TopicTraits<TypeParam>::name));
 }
@@ -32,7 +32,7 @@ TYPED_TEST(JsonRoundTrip, SurvivesTextForm) {
 }
 
 TYPED_TEST(JsonRoundTrip, EmptyObjectIsAllZero) {
-  const auto decoded = sample_from_json<TypeParam>(nlohmann::json::object());
+  const auto decoded = sample_from_json<TypeParam>(nlohmann::ordered_json::object());
   const OwnedSample<TypeParam> zero;
   testing::expect_equal(*zero, *decoded, "empty");
 }
@@ -84,7 +84,7 @@ TEST(JsonEncoding, FullSizeStereoPairRoundTrips) {
 }
 
 TEST(JsonEncoding, EnumsAcceptTheirNumericValue) {
-  const auto c = sample_from_json<pmesh_ControllerTrace>(nlohmann::json{{"mode", 2}});
+  const auto c = sample_from_json<pmesh_ControllerTrace>(nlohmann::ordered_json{{"mode", 2}});
   EXPECT_EQ(c->mode, pmesh_MODE_STOPPED);
 }
 
