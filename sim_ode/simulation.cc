@@ -1,13 +1,14 @@
 #include "sim_ode/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace pmesh::sim {
 namespace {
-constexpr int kTruthEverySteps =
-    10;  // pose-based truth (clearance, distance) every 10 ms at 1 ms steps
-}
+// Pose-based truth (clearance, distance, the trajectory) is refreshed every 10 simulated ms.
+constexpr std::chrono::nanoseconds kTruthPeriod = std::chrono::milliseconds(10);
+}  // namespace
 
 Simulation::Simulation(const WorldSpec& spec, SimConfig config)
     : config_(config),
@@ -25,7 +26,8 @@ Simulation::Simulation(const WorldSpec& spec, SimConfig config)
       }()),
       truth_(spec, config.truth),
       trajectory_(config.trajectory_period_s),
-      motors_enabled_(config.motors_enabled_at_start) {
+      motors_enabled_(config.motors_enabled_at_start),
+      truth_every_steps_(std::max<int64_t>(1, kTruthPeriod / config.step)) {
   // ODE's quick-step solver shuffles constraints with its global generator: seed it so the same
   // seed and commands give the same trajectory.
   dRandSetSeed(static_cast<unsigned long>(config.seed));
@@ -63,7 +65,7 @@ void Simulation::step() {
 
   truth_.on_contacts(now, world_.body_contacts(), world_.obstacle_names());
   const Pose2D pose = robot_.pose();
-  if (steps_ % kTruthEverySteps == 0) {
+  if (steps_ % truth_every_steps_ == 0) {
     truth_.on_pose(pose);
     trajectory_.record(now, pose,
                        {odometry_world_.x_mm() / 1000, odometry_world_.y_mm() / 1000,

@@ -105,6 +105,7 @@ class Simulation : public RobotPort {
   TruthMonitor truth_;
   TrajectoryRecorder trajectory_;
   bool motors_enabled_;
+  int64_t truth_every_steps_;
   int64_t steps_ = 0;
   WheelTargets targets_;
   double left_measured_ = 0, right_measured_ = 0;  // mm/s
