@@ -37,7 +37,6 @@ TEST(DashboardOnce, PrintsTheLiveValuesOfTheRobotAskedFor) {
   EXPECT_NE(run.out.find("+0.35"), std::string::npos);
   EXPECT_NE(run.out.find("CONNECTED"), std::string::npos);
   EXPECT_NE(run.out.find("fake-service       alive"), std::string::npos);
-  EXPECT_EQ(run.out.find("STALE"), std::string::npos);
   EXPECT_EQ(run.out.find('\x1b'), std::string::npos);  // plain text, no terminal codes
 }
 

@@ -112,8 +112,11 @@ TEST(DashboardTmux, ShowsPublishedNumbersRedrawsOnResizeAndQuitRestoresTheTermin
   ASSERT_TRUE(tmux.started());
 
   // The numbers published are the numbers shown.
-  std::string pane = tmux.wait_for(
-      [](const std::string& p) { return has(p, "7 0.28") && has(p, "fake-service"); });
+  // (Fresh data is never marked stale; on a loaded machine one frame may catch a late sample, so
+  // wait for a frame without STALE rather than expect every frame to be one.)
+  std::string pane = tmux.wait_for([](const std::string& p) {
+    return has(p, "7 0.28") && has(p, "fake-service") && !has(p, "STALE");
+  });
   SCOPED_TRACE(pane);
   show(pane);
   EXPECT_TRUE(has(pane, "pioneer-dashboard | robot tmux-robot"));
