@@ -4,3 +4,6 @@ pmesh_add_unit_test(sim_ode_core_test
 pmesh_add_unit_test(sim_ode_simulation_test
   SOURCES simulation_test.cc
   LIBS pmesh_sim_core)
+pmesh_add_unit_test(sim_ode_runner_test
+  SOURCES sim_runner_test.cc
+  LIBS pmesh_sim_runner)

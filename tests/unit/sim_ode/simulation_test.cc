@@ -132,6 +132,27 @@ TEST(Simulation, BoxOneMetreAheadReadsOneMetreOnTheForwardSonars) {
   std::printf("\n");
 }
 
+TEST(Simulation, SonarNoiseHasTheConfiguredSpread) {
+  SimConfig config;
+  config.sonar.noise_stddev_m = 0.03;
+  Simulation sim(walled_lane(1.0), config);
+  std::vector<double> r;
+  for (int i = 0; i < 200; ++i) {  // sonar 3 fires once every 200 ms
+    sim.run_for(0.2);
+    for (const auto& f : sim.take_telemetry().sonars_fired) {
+      if (f.index == 3) r.push_back(f.range_mm / 1000);
+    }
+  }
+  ASSERT_GE(r.size(), 190u);
+  double mean = 0, var = 0;
+  for (double x : r)
+    mean += x / r.size();
+  for (double x : r)
+    var += (x - mean) * (x - mean) / (r.size() - 1);
+  EXPECT_NEAR(mean, 1.0, 0.01);
+  EXPECT_NEAR(std::sqrt(var), 0.03, 0.008);
+}
+
 TEST(Simulation, SonarFiresInSequenceAndReportsMaxRangeWithoutEcho) {
   Simulation sim(open_floor());
   sim.run_for(0.1);
