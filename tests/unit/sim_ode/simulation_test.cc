@@ -84,18 +84,19 @@ TEST(Simulation, RvelTurnsInPlace) {
   const double yaw_rate = sim.truth_state().yaw_rate * 180 / kPi;
   const Pose2D a = sim.truth_state().pose;
   const RobotTelemetry ta = sim.take_telemetry();
-  sim.run_for(4.0);
+  sim.run_for(3.0);
   const Pose2D b = sim.truth_state().pose;
   const RobotTelemetry tb = sim.take_telemetry();
-  const double true_turn = heading_change(a.theta, b.theta) + 2 * kPi * 0;  // 180 deg in 4 s
+  const double true_turn = heading_change(a.theta, b.theta);  // 135 deg in 3 s, counter-clockwise
   EXPECT_NEAR(yaw_rate, 45, 45 * 0.1);
-  EXPECT_NEAR(std::abs(true_turn), kPi, 0.15 * kPi);
+  EXPECT_NEAR(true_turn, 0.75 * kPi, 0.1 * 0.75 * kPi);
   // In place: the centre stays put, and the wheels turn in opposite directions.
   const Pose2D start = sim.start_pose();
   EXPECT_LT(std::hypot(b.x - start.x, b.y - start.y), 0.05);
   EXPECT_LT(tb.left_mm_s, -30);
   EXPECT_GT(tb.right_mm_s, 30);
   const double odom_turn = heading_change(ta.odom_theta_rad, tb.odom_theta_rad);
+  EXPECT_NEAR(odom_turn, true_turn, 0.05 * std::abs(true_turn));
   std::printf(
       "RVEL 45: yaw rate %.2f deg/s, true turn %.1f deg, odom turn %.1f deg, drift %.3f m\n",
       yaw_rate, true_turn * 180 / kPi, odom_turn * 180 / kPi,
@@ -256,6 +257,20 @@ TEST(Simulation, AStandingRobotStaysPut) {
   const RobotTelemetry t = sim.take_telemetry();
   EXPECT_LT(std::hypot(t.odom_x_mm, t.odom_y_mm), 1.0);
   EXPECT_FALSE(t.moving);
+}
+
+TEST(Simulation, StartPoseComesFromTheWorldUnlessOverridden) {
+  const WorldSpec corridor = load_world_file(PMESH_SOURCE_DIR "/sim_ode/worlds/corridor.yaml");
+  EXPECT_NEAR(Simulation(corridor).truth_state().pose.x, corridor.start.x, 1e-6);
+  SimConfig config;
+  config.start_pose = Pose2D{2.0, -0.5, kPi / 2};
+  Simulation sim(corridor, config);
+  EXPECT_NEAR(sim.truth_state().pose.x, 2.0, 1e-6);
+  EXPECT_NEAR(sim.truth_state().pose.theta, kPi / 2, 1e-6);
+  sim.set_velocity(300);
+  sim.run_for(2.0);
+  EXPECT_GT(sim.truth_state().pose.y, -0.5 + 0.2);  // facing +y, it drives that way
+  EXPECT_NEAR(sim.truth_state().pose.x, 2.0, 0.02);
 }
 
 TEST(Simulation, SetoResetsTheOdometryNotTheTruth) {
