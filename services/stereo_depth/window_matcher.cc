@@ -30,6 +30,7 @@ struct WindowMatcher::Level {
   bool zero_mean = false;
   cv::Mat padded;    // CV_32F, height x (width + kPad)
   cv::Mat inv_norm;  // CV_32F, height x width
+  cv::Mat mean;      // CV_32F, window means (zero-mean windows only)
   std::vector<int> int_scratch;
   std::vector<float> float_scratch;
 
@@ -39,7 +40,7 @@ struct WindowMatcher::Level {
   // zero-mean windows, anything but black for raw ones.
   float min_norm2() const { return zero_mean ? 0.25f * n * n : 1e-3f; }
 
-  void prepare(const cv::Mat& gray, int window, bool zm, bool with_norms) {
+  void prepare(const cv::Mat& gray, int window, bool zm) {
     n = window;
     h = window / 2;
     zero_mean = zm;
@@ -51,32 +52,23 @@ struct WindowMatcher::Level {
     }
     cv::Mat roi = padded.colRange(0, width);
     gray.convertTo(roi, CV_32F);
-    if (!with_norms) return;
     internal::window_inverse_norms(gray, n, zero_mean, min_norm2(), inv_norm, int_scratch,
-                                   float_scratch);
+                                   float_scratch, zero_mean ? &mean : nullptr);
   }
 
-  // Copies the window around (x, y) into w; returns its squared norm (after the mean is removed
-  // when zero_mean).
+  // Copies the window around (x, y) into w (minus its mean when zero_mean); returns the
+  // window's inverse norm, 0 for a flat window (then w is left alone).
   float extract(int x, int y, float* w) const {
-    float s = 0;
+    const float inv = inv_norm.ptr<float>(y)[x];
+    if (inv == 0) return 0;
+    const float m = zero_mean ? mean.ptr<float>(y)[x] : 0.0f;
     for (int r = 0; r < n; ++r) {
       const float* p = row(y - h + r) + x - h;
-      for (int c = 0; c < n; ++c) {
-        w[r * n + c] = p[c];
-        s += p[c];
-      }
+      float* wr = w + r * n;
+      for (int c = 0; c < n; ++c)
+        wr[c] = p[c] - m;
     }
-    const int nn = n * n;
-    if (zero_mean) {
-      const float mean = s / nn;
-      for (int i = 0; i < nn; ++i)
-        w[i] -= mean;
-    }
-    float norm2 = 0;
-    for (int i = 0; i < nn; ++i)
-      norm2 += w[i] * w[i];
-    return norm2;
+    return inv;
   }
 
   // scores[k] = cosine of w (inverse norm inv1) with the window at (j0 + k, y), k < count.
@@ -138,16 +130,15 @@ void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
     throw std::invalid_argument("image smaller than the window");
   ++frame_;
   if (frame_ == 0) ++frame_;  // 0 marks "never" in the caches
-  const bool lr = options_.lr_check;
-  levels_[0].prepare(left, n, options_.zero_mean, lr);
-  levels_[1].prepare(right, n, options_.zero_mean, true);
+  levels_[0].prepare(left, n, options_.zero_mean);
+  levels_[1].prepare(right, n, options_.zero_mean);
   if (options_.coarse_to_fine) {
     const int nc = options_.coarse_window > 0 ? options_.coarse_window : (n / 2) | 1;
     cv::Mat half_left, half_right;
     cv::pyrDown(left, half_left);
     cv::pyrDown(right, half_right);
-    levels_[2].prepare(half_left, nc, options_.zero_mean, lr);
-    levels_[3].prepare(half_right, nc, options_.zero_mean, true);
+    levels_[2].prepare(half_left, nc, options_.zero_mean);
+    levels_[3].prepare(half_right, nc, options_.zero_mean);
     for (auto& cache : caches_)
       cache.resize(half_left.cols, half_left.rows, options_.coarse_candidates);
     window_.resize(std::max<std::size_t>(window_.size(), static_cast<std::size_t>(nc) * nc));
@@ -174,8 +165,8 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   }
   cache.stamp[idx] = frame_;
   cache.count[idx] = 0;
-  const float norm2 = source.extract(xc, yc, window_.data());
-  if (norm2 < source.min_norm2()) return;
+  const float inv1 = source.extract(xc, yc, window_.data());
+  if (inv1 == 0) return;
   const int dlo = options_.min_disparity / 2;
   const int dhi = (options_.max_disparity + 1) / 2;
   int jlo = forward ? xc - dhi : xc + dlo;
@@ -185,9 +176,21 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   if (jhi < jlo) return;
   const int k_count = jhi - jlo + 1;
   float* s = scores_.data();
-  target.scores(window_.data(), 1.0f / std::sqrt(norm2), yc, jlo, k_count, s);
-  // The best local maxima of the coarse scores.
+  target.scores(window_.data(), inv1, yc, jlo, k_count, s);
   const int slots = cache.slots;
+  if (slots == 1) {
+    // The global maximum is the best local maximum: a plain argmax.
+    int best_k = 0;
+    for (int k = 1; k < k_count; ++k)
+      best_k = s[k] > s[best_k] ? k : best_k;
+    const int j = jlo + best_k;
+    out[0] = forward ? xc - j : j - xc;
+    count = 1;
+    cache.candidates[idx] = static_cast<int16_t>(out[0]);
+    cache.count[idx] = 1;
+    return;
+  }
+  // The best local maxima of the coarse scores.
   float best[16];
   int n = 0;
   for (int k = 0; k < k_count; ++k) {
@@ -225,9 +228,8 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
     coarse_candidates(*coarse_source, *coarse_target, *cache, x, y, forward, coarse, coarse_count);
   }
   // The window is extracted after the coarse search, which uses the same scratch buffer.
-  const float norm2 = source.extract(x, y, window_.data());
-  if (norm2 < source.min_norm2()) return false;
-  const float inv1 = 1.0f / std::sqrt(norm2);
+  const float inv1 = source.extract(x, y, window_.data());
+  if (inv1 == 0) return false;
   const int dmin = options_.min_disparity;
   const int dmax = options_.max_disparity;
   float* s = scores_.data();

@@ -10,8 +10,9 @@
 
 namespace pmesh::stereo::internal {
 
+// `mean`, when given, receives each window's mean (0 where the window does not fit).
 void window_inverse_norms(const cv::Mat& gray, int n, bool zero_mean, float min_norm2,
                           cv::Mat& inv_norm, std::vector<int>& scratch,
-                          std::vector<float>& row_scratch);
+                          std::vector<float>& row_scratch, cv::Mat* mean = nullptr);
 
 }  // namespace pmesh::stereo::internal
