@@ -27,9 +27,9 @@ CLI::App* add_echo_command(CLI::App& app, EchoOptions& options) {
 int run_echo(const ToolContext& context, const EchoOptions& options) {
   const auto& entry = require_topic(options.topic);
   Participant participant(context.common.participant_config());
-  auto reader =
-      entry.create_reader(participant, {.qos = tool_reader_qos(entry, participant),
-                                        .robot = context.robot_given ? context.common.robot : ""});
+  auto reader = entry.create_reader(
+      participant, {.qos = tool_reader_qos(entry, participant.config().qos_overrides),
+                    .robot = context.robot_given ? context.common.robot : ""});
   const auto started = std::chrono::steady_clock::now();
   const auto limit = seconds(options.timeout_s);
   uint64_t printed = 0;

@@ -40,9 +40,9 @@ CLI::App* add_hz_command(CLI::App& app, HzOptions& options) {
 int run_hz(const ToolContext& context, const HzOptions& options) {
   const auto& entry = require_topic(options.topic);
   Participant participant(context.common.participant_config());
-  auto reader =
-      entry.create_reader(participant, {.qos = tool_reader_qos(entry, participant),
-                                        .robot = context.robot_given ? context.common.robot : ""});
+  auto reader = entry.create_reader(
+      participant, {.qos = tool_reader_qos(entry, participant.config().qos_overrides),
+                    .robot = context.robot_given ? context.common.robot : ""});
   const std::string topic(entry.name);
   RateMeter meter;
   const auto started = RateMeter::Clock::now();

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "idl/json/topic_registry.h"
 #include "idl/runtime/participant.h"
@@ -39,7 +40,8 @@ const json::TopicEntry& require_topic(const std::string& name);
 // every writer the profile allows (no deadline; best effort is not forced, so reliable topics are
 // still read reliably), with a deeper history so that a burst is not cut to its last sample, and
 // then the --qos overrides, which win.
-QosSettings tool_reader_qos(const json::TopicEntry& entry, const Participant& participant);
+QosSettings tool_reader_qos(const json::TopicEntry& entry,
+                            const std::vector<QosOverride>& overrides);
 
 // Seconds from a command-line number.
 inline std::chrono::nanoseconds seconds(double s) {

@@ -12,8 +12,8 @@ pmesh_add_unit_test(idl_qos_test
   SOURCES qos_override_test.cc
   LIBS pmesh_runtime)
 
-pmesh_add_unit_test(pmesh_topic_rate_test
-  SOURCES rate_meter_test.cc
+pmesh_add_unit_test(pmesh_topic_tool_test
+  SOURCES rate_meter_test.cc tool_qos_test.cc
   LIBS pmesh_topic_tool)
 
 # The JSON tests again under valgrind: decoding (also decoding that fails half-way) must free every
