@@ -141,7 +141,9 @@ class Reader {
   Topic<T> topic_;
   ReaderOptions options_;
   QosSettings qos_;
-  std::mutex callback_mutex_;
+  // Recursive: a callback that writes to a topic this process also reads can be re-entered on
+  // the same thread, because Cyclone delivers local samples synchronously from the write.
+  std::recursive_mutex callback_mutex_;
   Callback callback_;
   mutable std::mutex accounting_mutex_;
   std::map<dds_instance_handle_t, uint64_t> last_seq_;
