@@ -103,6 +103,15 @@ TEST(PioneerSim, BadWorldFileFailsNamingIt) {
   EXPECT_NE(r.err.find(path + ":3: boxes[0].size[1]"), std::string::npos) << r.err;
 }
 
+TEST(PioneerSim, BadFlagsAreRefusedNamingThem) {
+  const auto speed = testing::run_program(sim_args("sim-bad-flags", {"--speed", "fast"}), 60s);
+  EXPECT_NE(speed.exit_code, 0);
+  EXPECT_NE(speed.err.find("--speed"), std::string::npos) << speed.err;
+  const auto pose = testing::run_program(sim_args("sim-bad-flags", {"--start-pose", "1,2"}), 60s);
+  EXPECT_NE(pose.exit_code, 0);
+  EXPECT_NE(pose.err.find("--start-pose"), std::string::npos) << pose.err;
+}
+
 class ArcosClient {
  public:
   explicit ArcosClient(uint16_t port) {
