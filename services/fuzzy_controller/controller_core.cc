@@ -1,5 +1,6 @@
 #include "services/fuzzy_controller/controller_core.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -60,25 +61,64 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
   if (!d.inputs.note.empty()) d.reason += ": " + d.inputs.note;
   d.left_mps = d.fuzzy_left_mps;
   d.right_mps = d.fuzzy_right_mps;
-  apply_turn_hold(d);
+  apply_turn_hold(d, sonar);
   return d;
 }
 
-void ControllerCore::apply_turn_hold(Decision& d) {
+int ControllerCore::more_open_side(const SonarSnapshot& sonar) const {
   const TurnHoldConfig& c = config_.turn_hold;
-  const double forward = (d.left_mps + d.right_mps) / 2;
-  const double turn = (d.right_mps - d.left_mps) / 2;
-  if (std::abs(turn) >= c.min_turn_mps) {
-    last_turn_ = turn > 0 ? +1 : -1;
+  auto nearest = [&](const std::vector<int>& group) {
+    double d = sonar.max_range_m;
+    for (const SonarRange& r : sonar.readings) {
+      if (!r.echo || !(r.age_s <= config_.fusion.max_reading_age_s)) continue;
+      if (std::find(group.begin(), group.end(), r.index) != group.end()) d = std::min(d, r.range_m);
+    }
+    return d;
+  };
+  const double left = nearest(c.left_forward_sonars);
+  const double right = nearest(c.right_forward_sonars);
+  if (left > right + c.split_margin_m) return +1;
+  if (right > left + c.split_margin_m) return -1;
+  return c.preferred_direction >= 0 ? +1 : -1;
+}
+
+void ControllerCore::apply_turn_hold(Decision& d, const SonarSnapshot& sonar) {
+  const TurnHoldConfig& c = config_.turn_hold;
+  const double front = d.inputs.front.value_m;
+  if (!c.enabled || front >= c.release_front_m) {
+    held_turn_ = 0;
     return;
   }
-  if (!c.enabled || d.inputs.front.value_m >= c.blocked_front_m || forward > c.max_forward_mps)
+  const bool blocked = front < c.blocked_front_m;
+  if (!blocked && held_turn_ == 0) return;
+
+  const double forward = (d.left_mps + d.right_mps) / 2;
+  const double turn = (d.right_mps - d.left_mps) / 2;
+  const int engine_turn = std::abs(turn) >= c.min_turn_mps ? (turn > 0 ? +1 : -1) : 0;
+  const double left = d.inputs.left_front.value_m;
+  const double right = d.inputs.right_front.value_m;
+  const bool sides_differ = std::abs(left - right) >= c.side_tie_m;
+  if (sides_differ && engine_turn != 0) {
+    // The sides clearly differ and the rule base turns decisively: it knows which way is open.
+    held_turn_ = engine_turn;
+  } else if (held_turn_ == 0) {
+    // Start of a blockage: away from the nearer side, else towards the more open forward
+    // sonars, else the preferred way.
+    held_turn_ = sides_differ ? (left > right ? +1 : -1) : more_open_side(sonar);
+  }
+  const char* way = held_turn_ > 0 ? "left" : "right";
+  if (engine_turn == held_turn_) return;
+  // Any other turn the other way, however slight, is mirrored: no drifting back.
+  if (turn * held_turn_ < -c.mirror_turn_mps) {
+    std::swap(d.left_mps, d.right_mps);
+    d.reason += std::string("; front blocked: keeping the ") + way + " turn (mirrored)";
     return;
-  const int direction = last_turn_ != 0 ? last_turn_ : (c.preferred_direction >= 0 ? +1 : -1);
-  d.left_mps = -direction * c.turn_mps;
-  d.right_mps = direction * c.turn_mps;
-  d.reason += direction > 0 ? "; front blocked, rules undecided: holding the left turn"
-                            : "; front blocked, rules undecided: holding the right turn";
+  }
+  // Stalled (neither driving on nor turning) with the front not open again: turn in place.
+  if (forward > c.max_forward_mps) return;
+  d.left_mps = -held_turn_ * c.turn_mps;
+  d.right_mps = held_turn_ * c.turn_mps;
+  d.reason += std::string("; front blocked, rules undecided: holding the ") + way + " turn";
 }
 
 }  // namespace pmesh::fuzzy

@@ -1,11 +1,20 @@
 // ControllerCore: one controller step without DDS: fuse the sensors into the three inputs, run
 // the fuzzy engine, apply the safety policy and the turn hold, and say what was decided and why.
 //
-// Turn hold (the hysteresis that stops dithering): while the front is blocked
-// (front < blocked_front_m) and the rule base's output neither drives forward nor turns
-// decisively (blended rules cancelling out), the core turns in place at turn_mps the way it last
-// turned decisively (or the preferred way, left, when it never has). A decisive output from the
-// rule base is always followed.
+// Turn hold (the hysteresis that keeps the robot from dithering when the front is blocked):
+// three inputs cannot say on which side of the robot a frontal obstacle lies, so with the two
+// sides alike the rule base can only turn its preferred way (left) or, where rules blend, cancel
+// out. The core therefore holds one turn direction while the front is blocked
+// (front < blocked_front_m) until it is open again (front >= release_front_m):
+//   - when the sides differ by side_tie_m or more and the rule base turns decisively, its
+//     direction is taken (it knows which side is open);
+//   - otherwise, at the start of a blockage, away from the nearer side when the sides differ,
+//     else towards the side whose forward sonars (2, 3 vs 4, 5) read farther, else the preferred
+//     direction;
+//   - any other output turning the other way is mirrored (left and right swapped: by the rule
+//     base's symmetry, its answer for the mirrored situation), and a stalled output (neither
+//     driving on nor turning) becomes a turn in place at turn_mps.
+// The rule base alone decides whenever the front is open.
 #pragma once
 
 #include <optional>
@@ -21,11 +30,17 @@ namespace pmesh::fuzzy {
 
 struct TurnHoldConfig {
   bool enabled = true;
-  double blocked_front_m = 0.6;   // front nearer than this counts as blocked
-  double min_turn_mps = 0.06;     // |right - left| / 2 at least this is a decisive turn
-  double max_forward_mps = 0.06;  // (left + right) / 2 above this is driving on, not stuck
-  double turn_mps = 0.2;          // wheel speed of the held turn in place
-  int preferred_direction = +1;   // +1 left (counter-clockwise), -1 right
+  double blocked_front_m = 0.7;    // front nearer than this: blocked, commit to a direction
+  double release_front_m = 0.9;    // front at least this: open again, the commitment ends
+  double side_tie_m = 0.1;         // sides closer than this to each other are alike
+  double min_turn_mps = 0.06;      // |right - left| / 2 at least this is a decisive turn
+  double mirror_turn_mps = 0.005;  // a turn the other way beyond this is mirrored
+  double max_forward_mps = 0.06;   // (left + right) / 2 above this is driving on, not stuck
+  double turn_mps = 0.2;           // wheel speed of the held turn in place
+  int preferred_direction = +1;    // +1 left (counter-clockwise), -1 right
+  std::vector<int> left_forward_sonars{2, 3};  // which way is more open at the front
+  std::vector<int> right_forward_sonars{4, 5};
+  double split_margin_m = 0.1;
 };
 
 struct ControllerConfig {
@@ -63,13 +78,14 @@ class ControllerCore {
   FuzzyEngine& engine() { return engine_; }
 
  private:
-  void apply_turn_hold(Decision& d);
+  void apply_turn_hold(Decision& d, const SonarSnapshot& sonar);
+  int more_open_side(const SonarSnapshot& sonar) const;
 
   FuzzyEngine engine_;
   ControllerConfig config_;
   InputFusion fusion_;
   SafetyPolicy safety_;
-  int last_turn_ = 0;  // sign of the last decisive turn, 0 when none yet
+  int held_turn_ = 0;  // the committed direction while blocked: +1 left, -1 right, 0 none
 };
 
 }  // namespace pmesh::fuzzy

@@ -28,8 +28,9 @@ SonarSnapshot snapshot_of(const pmesh_SonarScan& scan) {
   s.seq = scan.seq;
   s.stamp_ns = scan.stamp_ns;
   s.max_range_m = scan.max_range_m;
+  s.beam_width_rad = scan.beam_width_rad;
   for (const pmesh_SonarReading& r : elements_of(scan.readings)) {
-    s.readings.push_back({r.index, r.range_m, r.echo, r.age_s});
+    s.readings.push_back({r.index, r.range_m, r.echo, r.age_s, r.x_m, r.y_m, r.heading_rad});
   }
   return s;
 }
@@ -102,6 +103,12 @@ class Publisher {
     trace_.write(trace);
   }
 
+  // Waits until the readers acknowledged what was written (the last stop must arrive).
+  void flush(std::chrono::milliseconds timeout) {
+    command_.wait_for_acks(timeout);
+    trace_.wait_for_acks(timeout);
+  }
+
  private:
   Writer<pmesh_WheelCommand> command_;
   Writer<pmesh_ControllerTrace> trace_;
@@ -165,6 +172,12 @@ int FuzzyControllerService::run() {
           const Decision d = core_.step(snapshot_of(scan), latest_stereo, now_ns());
           publisher.publish(d);
           report(d);
+          spdlog::debug(
+              "scan {}: left {:.2f} right {:.2f} front {:.2f} ({}) -> fuzzy {:+.3f} {:+.3f} -> "
+              "{:+.3f} {:+.3f} {}: {}",
+              d.sonar_seq, d.inputs.left_front.value_m, d.inputs.right_front.value_m,
+              d.inputs.front.value_m, to_string(d.inputs.front.source), d.fuzzy_left_mps,
+              d.fuzzy_right_mps, d.left_mps, d.right_mps, to_string(d.mode), d.reason);
           ++steps;
         },
         std::chrono::milliseconds(50));
@@ -191,8 +204,9 @@ int FuzzyControllerService::run() {
       last_stop = now;
     }
   }
-  // The last command is a stop. The writer is reliable; deleting it waits for acknowledgements.
+  // The last command is a stop, and it is delivered before the process goes.
   publisher.publish(ControllerCore::stop("shutting down"));
+  publisher.flush(std::chrono::seconds(1));
   spdlog::info("shutting down after {} steps; robot stopped", steps);
   return 0;
 }

@@ -25,26 +25,38 @@ double InputFusion::clamp(double v) const {
   return std::clamp(v, 0.0, config_.universe_max_m);
 }
 
-FusedInput InputFusion::sonar_min(const SonarSnapshot& sonar, const std::vector<int>& group) const {
+bool InputFusion::echo_in_path(const SonarSnapshot& sonar, const SonarRange& r) const {
+  const double w = config_.front_path_half_width_m;
+  if (!(w > 0)) return true;
+  // The cone's lateral extent at the measured range; sin is monotonic over a forward cone.
+  const double half = sonar.beam_width_rad / 2;
+  const double lo = r.y_m + r.range_m * std::sin(r.heading_rad - half);
+  const double hi = r.y_m + r.range_m * std::sin(r.heading_rad + half);
+  return lo <= w && hi >= -w;
+}
+
+FusedInput InputFusion::sonar_min(const SonarSnapshot& sonar, const std::vector<int>& group,
+                                  bool path_only) const {
   double nearest = std::numeric_limits<double>::infinity();
   bool any = false;
   for (const SonarRange& r : sonar.readings) {
     if (std::find(group.begin(), group.end(), r.index) == group.end()) continue;
     if (!(r.age_s <= config_.max_reading_age_s)) continue;  // stale (or NaN age)
+    any = true;
+    if (path_only && r.echo && !echo_in_path(sonar, r)) continue;  // beside the robot: clear ahead
     const double range = r.echo ? r.range_m : sonar.max_range_m;
     nearest = std::min(nearest, range);
-    any = true;
   }
   if (!any) return {};
-  return {clamp(nearest), Source::Sonar};
+  return {clamp(std::isfinite(nearest) ? nearest : sonar.max_range_m), Source::Sonar};
 }
 
 FusedInputs InputFusion::fuse(const SonarSnapshot& sonar,
                               const std::optional<StereoSnapshot>& stereo, int64_t now_ns) const {
   FusedInputs out;
-  out.left_front = sonar_min(sonar, config_.left_sonars);
-  out.right_front = sonar_min(sonar, config_.right_sonars);
-  const FusedInput front_sonar = sonar_min(sonar, config_.front_sonars);
+  out.left_front = sonar_min(sonar, config_.left_sonars, false);
+  out.right_front = sonar_min(sonar, config_.right_sonars, false);
+  const FusedInput front_sonar = sonar_min(sonar, config_.front_sonars, true);
   out.front = front_sonar;
 
   if (!stereo) return out;

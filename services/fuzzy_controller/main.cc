@@ -71,6 +71,10 @@ int main(int argc, char** argv) {
   app.add_option("--stereo-max-age", fusion.stereo_max_age_s,
                  "stereo results older than this are stale, s")
       ->capture_default_str();
+  app.add_option("--front-path-half-width", fusion.front_path_half_width_m,
+                 "sonar front: only echoes that can lie within this distance of the robot's axis, "
+                 "m (0: all)")
+      ->capture_default_str();
   app.add_option("--blind-zone", fusion.stereo_blind_zone_m, "the camera's blind zone, m")
       ->capture_default_str();
   app.add_flag("--no-stereo", no_stereo, "sonar only: do not read StereoObstacle");

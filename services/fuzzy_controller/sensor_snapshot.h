@@ -13,12 +13,16 @@ struct SonarRange {
   double range_m = 0;  // latest range; max range when there was no echo
   bool echo = false;   // false: nothing in range
   double age_s = 0;    // age of the reading at the scan's stamp
+  double x_m = 0;      // transducer pose in the robot frame (x forward, y left)
+  double y_m = 0;
+  double heading_rad = 0;
 };
 
 struct SonarSnapshot {
   uint64_t seq = 0;
   int64_t stamp_ns = 0;  // source timestamp of the scan
   double max_range_m = 5.0;
+  double beam_width_rad = 0.0;  // full cone angle of one beam
   std::vector<SonarRange> readings;
 };
 

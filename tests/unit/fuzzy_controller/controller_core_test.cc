@@ -87,7 +87,8 @@ TEST(ControllerCore, TurnHoldMakesABlendedDeadEndDecisive) {
   // Both sides equal and half open: the rules nearly cancel; the hold turns left (the preferred
   // way).
   ControllerCore core = make_core();
-  const Decision d = core.step(scan({1.0, 1.0, 0.4, 0.4, 0.4, 0.4, 1.0, 1.0}), std::nullopt, kNow);
+  const Decision d =
+      core.step(scan({0.85, 0.85, 0.3, 0.3, 0.3, 0.3, 0.85, 0.85}), std::nullopt, kNow);
   EXPECT_LT(std::abs(d.fuzzy_right_mps - d.fuzzy_left_mps) / 2,
             core.config().turn_hold.min_turn_mps);
   EXPECT_DOUBLE_EQ(d.left_mps, -0.2);
@@ -98,11 +99,11 @@ TEST(ControllerCore, TurnHoldMakesABlendedDeadEndDecisive) {
 TEST(ControllerCore, TurnHoldKeepsTheLastDecisiveDirection) {
   ControllerCore core = make_core();
   // A decisive right turn in place: the left is blocked.
-  Decision d = core.step(scan({0.3, 0.3, 0.4, 0.4, 0.4, 0.4, 3, 3}), std::nullopt, kNow);
+  Decision d = core.step(scan({0.3, 0.3, 0.3, 0.3, 0.3, 0.3, 3, 3}), std::nullopt, kNow);
   ASSERT_GT(d.left_mps, d.right_mps);
   // Then the undecided dead end: it keeps turning right instead of flipping to the preferred left.
   for (int i = 0; i < 5; ++i) {
-    d = core.step(scan({1.0, 1.0, 0.4, 0.4, 0.4, 0.4, 1.0, 1.0}), std::nullopt, kNow);
+    d = core.step(scan({0.85, 0.85, 0.3, 0.3, 0.3, 0.3, 0.85, 0.85}), std::nullopt, kNow);
     EXPECT_DOUBLE_EQ(d.left_mps, 0.2);
     EXPECT_DOUBLE_EQ(d.right_mps, -0.2);
   }
@@ -112,7 +113,7 @@ TEST(ControllerCore, TurnHoldCanBeDisabledAndNeverActsWhenTheFrontIsOpen) {
   ControllerConfig config;
   config.turn_hold.enabled = false;
   ControllerCore off = make_core(config);
-  Decision d = off.step(scan({1.0, 1.0, 0.4, 0.4, 0.4, 0.4, 1.0, 1.0}), std::nullopt, kNow);
+  Decision d = off.step(scan({0.85, 0.85, 0.3, 0.3, 0.3, 0.3, 0.85, 0.85}), std::nullopt, kNow);
   EXPECT_DOUBLE_EQ(d.left_mps, d.fuzzy_left_mps);
   ControllerCore on = make_core();
   d = on.step(scan({0.86, 0.86, 3, 3, 3, 3, 0.86, 0.86}), std::nullopt, kNow);

@@ -71,7 +71,7 @@ TEST(FuzzyEngine, MissingFileIsNamed) {
 
 TEST(FuzzyEngine, UnknownTermTypeNamesFileAndLine) {
   const std::string text =
-      broken("term: medium Triangle 0.300 0.750 1.200", "term: medium Triangel 0.3 0.75 1.2");
+      broken("term: medium Triangle 0.250 0.600 0.950", "term: medium Triangel 0.25 0.6 0.95");
   const std::string error = load_error(text);
   EXPECT_NE(error.find("broken.fll:" + std::to_string(line_of(text, "Triangel")) + " "),
             std::string::npos)

@@ -125,3 +125,53 @@ TEST(InputFusion, StaleForwardSonarsWithFreshStereoStillHaveAFront) {
 
 }  // namespace
 }  // namespace pmesh::fuzzy
+
+namespace pmesh::fuzzy {
+namespace {
+
+// The Pioneer 3-AT's front ring (ARCOS.md): x, y in metres, heading in degrees.
+SonarSnapshot p3at_scan(std::array<double, 8> ranges) {
+  constexpr double kPose[8][3] = {{0.147, 0.136, 90},   {0.193, 0.119, 50},   {0.227, 0.079, 30},
+                                  {0.245, 0.027, 10},   {0.245, -0.027, -10}, {0.227, -0.079, -30},
+                                  {0.193, -0.119, -50}, {0.147, -0.136, -90}};
+  SonarSnapshot s = testing::scan(ranges);
+  s.beam_width_rad = 30 * M_PI / 180;
+  for (int i = 0; i < 8; ++i) {
+    s.readings[i].x_m = kPose[i][0];
+    s.readings[i].y_m = kPose[i][1];
+    s.readings[i].heading_rad = kPose[i][2] * M_PI / 180;
+  }
+  return s;
+}
+
+TEST(InputFusion, CorridorWallsSeenByTheOuterForwardSonarsAreNotInFront) {
+  // Centred in a 2 m corridor: sonars 2 and 5 see the walls at 1.3 m, 3 and 4 at 2.3 m.
+  const FusedInputs in = InputFusion().fuse(p3at_scan({0.86, 0.97, 1.3, 2.3, 2.3, 1.3, 0.97, 0.86}),
+                                            std::nullopt, testing::kNow);
+  EXPECT_DOUBLE_EQ(in.front.value_m, 2.3);
+  EXPECT_EQ(in.front.source, Source::Sonar);
+  // Without the path filter it is the plain minimum.
+  FusionConfig plain;
+  plain.front_path_half_width_m = 0;
+  EXPECT_DOUBLE_EQ(InputFusion(plain)
+                       .fuse(p3at_scan({0.86, 0.97, 1.3, 2.3, 2.3, 1.3, 0.97, 0.86}), std::nullopt,
+                             testing::kNow)
+                       .front.value_m,
+                   1.3);
+}
+
+TEST(InputFusion, AnOuterForwardSonarEchoInThePathIsTheFront) {
+  const FusedInputs in =
+      InputFusion().fuse(p3at_scan({5, 5, 0.4, 5, 5, 5, 5, 5}), std::nullopt, testing::kNow);
+  EXPECT_DOUBLE_EQ(in.front.value_m, 0.4);
+}
+
+TEST(InputFusion, OnlyOffPathEchoesMeanTheFrontIsClear) {
+  const FusedInputs in =
+      InputFusion().fuse(p3at_scan({5, 5, 2.0, 5, 5, 2.0, 5, 5}), std::nullopt, testing::kNow);
+  EXPECT_EQ(in.front.source, Source::Sonar);
+  EXPECT_DOUBLE_EQ(in.front.value_m, 3.0);
+}
+
+}  // namespace
+}  // namespace pmesh::fuzzy
