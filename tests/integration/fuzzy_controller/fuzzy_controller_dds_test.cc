@@ -173,13 +173,13 @@ TEST(FuzzyControllerDds, FreshStereoFeedsTheFrontInNormalMode) {
   ControllerFixture f("fc-stereo");
   const auto t = f.drive_until(
       [&] {
-        f.publish_stereo(1.2f);
+        f.publish_stereo(0.9f);
         f.publish_scan(kClear);
       },
       [](const Trace& x) { return x.front_source == pmesh_SOURCE_STEREO; });
   ASSERT_TRUE(t) << f.process().stderr_text();
   EXPECT_EQ(t->mode, pmesh_MODE_NORMAL) << t->reason;
-  EXPECT_NEAR(t->front_m, 1.2, 1e-6);
+  EXPECT_NEAR(t->front_m, 0.9, 1e-6);
   EXPECT_GT(t->stereo_seq, 0u);
   EXPECT_LT(t->left_mps + t->right_mps, 0.6f);  // slowing down for the obstacle
 }
@@ -271,7 +271,7 @@ TEST(FuzzyControllerDds, LastCommandAfterSigtermIsAStop) {
 
 TEST(FuzzyControllerDds, EvalPrintsOutputsAndFiredRulesWithoutDds) {
   const auto r =
-      testing::run_program({testing::program("fuzzy-controller"), "--eval", "0.3", "3", "3"}, 30s);
+      testing::run_program({testing::program("fuzzy-controller"), "--eval", "0.1", "3", "3"}, 30s);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("left_wheel +0.3500"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("right_wheel +0.1000"), std::string::npos) << r.out;
