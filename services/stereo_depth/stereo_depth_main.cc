@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <vector>
 
 #include "idl/service/service_context.h"
 #include "services/stereo_depth/frame_source.h"
@@ -68,6 +69,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-range", p.front.max_forward_m, "ignore obstacles farther than this, m")
       ->capture_default_str();
+  std::vector<double> roi;
+  app.add_option("--roi", roi,
+                 "image region searched for the front obstacle: left top right bottom, fractions")
+      ->expected(4);
   app.add_option("--half-width", p.front.half_width_m, "front region half width, m")
       ->capture_default_str();
   app.add_option("--min-cluster", p.front.min_cluster,
@@ -76,6 +81,12 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   p.mount.pitch_rad = pitch_deg * M_PI / 180.0;
+  if (roi.size() == 4) {
+    p.front.roi_left = roi[0];
+    p.front.roi_top = roi[1];
+    p.front.roi_right = roi[2];
+    p.front.roi_bottom = roi[3];
+  }
   if (mode != "published") p.matcher.zero_mean = true;
   if (mode == "best") {
     p.matcher.subpixel = true;

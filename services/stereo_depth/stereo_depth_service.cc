@@ -22,6 +22,10 @@ using Clock = std::chrono::steady_clock;
 void decode_stereo_frame(const pmesh_StereoFrame& f, cv::Mat& left, cv::Mat& right) {
   if (f.width == 0 || f.height == 0)
     throw std::invalid_argument("StereoFrame has an empty image (0 width or height)");
+  if (f.width > 16384 || f.height > 16384) {
+    throw std::invalid_argument("StereoFrame of " + std::to_string(f.width) + "x" +
+                                std::to_string(f.height) + " is implausibly large");
+  }
   int channels = 0;
   if (f.encoding == pmesh_MONO8) {
     channels = 1;

@@ -56,6 +56,9 @@ TEST(StereoFrameCodec, BadFramesAreClearErrors) {
   Frame short_data = make_frame(10, 4, 10, pmesh_MONO8);
   short_data.sample.right._length = 30;
   EXPECT_NE(error_of(short_data).find("do not match"), std::string::npos);
+  Frame huge = make_frame(10, 4, 10, pmesh_MONO8);
+  huge.sample.width = 1u << 20;
+  EXPECT_NE(error_of(huge).find("implausibly large"), std::string::npos);
   Frame bad_encoding = make_frame(10, 4, 10, pmesh_MONO8);
   bad_encoding.sample.encoding = static_cast<pmesh_PixelEncoding>(7);
   EXPECT_NE(error_of(bad_encoding).find("encoding"), std::string::npos);
