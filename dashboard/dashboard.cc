@@ -51,7 +51,7 @@ Dashboard::KeyResult Dashboard::handle_key(int key, int64_t now_ns) {
       return KeyResult::Redraw;
     case 'r':
     case 'R':
-      model_.reset_counters(now_ns);
+      model_.reset_counters();
       return KeyResult::Redraw;
     case '\t': {
       const auto names = robots();

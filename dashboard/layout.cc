@@ -44,9 +44,11 @@ void draw_title(Screen& screen, const RobotView& view, const FrameInfo& info) {
   std::string robots = info.robot_count > 0
                            ? internal::format(" (%d/%d)", info.robot_index + 1, info.robot_count)
                            : std::string(" (nothing heard yet)");
-  std::string line =
-      " pioneer-dashboard | robot " + view.robot + robots +
-      internal::format(" | domain %d | %s UTC", info.domain, clock_text(view.now_ns).c_str());
+  std::string line = " pioneer-dashboard | robot ";
+  line.append(view.robot)
+      .append(robots)
+      .append(
+          internal::format(" | domain %d | %s UTC", info.domain, clock_text(view.now_ns).c_str()));
   if (static_cast<int>(line.size()) < screen.cols())
     line.append(static_cast<std::size_t>(screen.cols()) - line.size(), ' ');
   screen.put(0, 0, line, Attr::Title);
@@ -62,7 +64,8 @@ void draw_footer(Screen& screen, const std::vector<std::string>& hidden) {
     std::string names;
     for (const auto& h : hidden)
       names += (names.empty() ? "" : ", ") + h;
-    screen.put(row, static_cast<int>(line.size()), " | hidden: " + names, Attr::Notice);
+    screen.put(row, static_cast<int>(line.size()), std::string(" | hidden: ").append(names),
+               Attr::Notice);
   }
 }
 

@@ -205,10 +205,10 @@ void MeshModel::on_reader_counters(MeshTopic topic, const ReaderCounters& counte
   if (counters.deadline_missed < base) base = 0;
 }
 
-void MeshModel::reset_counters(int64_t now_ns) {
+void MeshModel::reset_counters() {
   for (auto& [name, r] : robots_) {
     for (auto& h : r.health)
-      h.reset(now_ns);
+      h.reset();
   }
   for (std::size_t i = 0; i < kTopicCount; ++i)
     deadline_baseline_[i] = readers_[i].deadline_missed;

@@ -41,7 +41,7 @@ class MeshModel {
   void on_reader_counters(MeshTopic topic, const ReaderCounters& counters);
 
   // Zeroes every counter (received, lost, deadline misses, rates); the latest samples stay.
-  void reset_counters(int64_t now_ns);
+  void reset_counters();
 
   // Robots heard from, sorted by name.
   std::vector<std::string> robots() const;

@@ -29,15 +29,18 @@ class TopicHealth {
   bool seen() const { return received_ > 0; }
 
   // Zeroes the counters and the rate window (the last-received time stays: it is not a counter).
-  void reset(int64_t now_ns);
+  void reset();
 
  private:
   int64_t window_ns_;
-  std::deque<int64_t> recent_;  // receive times within the window
+  struct Arrival {
+    int64_t received_ns;
+    int64_t stamp_ns;  // the source stamp, or the receive time when the sample had none
+  };
+  std::deque<Arrival> recent_;  // samples received within the window
   std::map<uint64_t, uint64_t> last_seq_;
   uint64_t received_ = 0;
   uint64_t lost_ = 0;
-  int64_t counting_since_ns_ = 0;  // first sample, or the last reset
   int64_t last_received_ns_ = 0;
   int64_t last_stamp_ns_ = 0;
 };

@@ -20,12 +20,15 @@ std::string format(const char* fmt, ...) {
 void draw_header(Canvas& canvas, std::string_view title, std::string_view tag, Attr tag_attr) {
   const int w = canvas.cols();
   if (w <= 0 || canvas.rows() <= 0) return;
-  std::string line = "-- " + std::string(title) + " ";
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string.
+  std::string line = "-- ";
+  line.append(title).append(" ");
   if (static_cast<int>(line.size()) < w)
     line.append(static_cast<std::size_t>(w) - line.size(), '-');
   canvas.put(0, 0, line, Attr::Title);
   if (!tag.empty()) {
-    const std::string t = " " + std::string(tag) + " ";
+    std::string t = " ";
+    t.append(tag).append(" ");
     const int col =
         std::max(static_cast<int>(title.size()) + 4, w - static_cast<int>(t.size()) - 1);
     canvas.put(0, col, t, tag_attr);

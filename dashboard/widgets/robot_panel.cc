@@ -71,13 +71,13 @@ void RobotPanel::draw(Canvas& canvas, const RobotView& view) const {
   }
   if (tr) {
     const Attr a = tr->fresh.stale ? Attr::Dim : Attr::Normal;
-    canvas.put(
-        4, 0,
-        internal::format("true x %6.2f y %6.2f th %6.1f", tr->x_m, tr->y_m, degrees(tr->theta_rad)),
-        a);
+    const std::string pose =
+        internal::format("true x %6.2f y %6.2f th %6.1f", tr->x_m, tr->y_m, degrees(tr->theta_rad));
+    canvas.put(4, 0, pose, a);
     const Attr clearance =
         tr->in_contact ? Attr::Alarm : internal::distance_attr(tr->clearance_m, tr->fresh.stale);
-    canvas.put(4, 30, internal::format(" clr %.2f hits %u", tr->clearance_m, tr->collision_count),
+    canvas.put(4, static_cast<int>(pose.size()),
+               internal::format(" clr %.2f hits %u", tr->clearance_m, tr->collision_count),
                clearance);
   }
 }

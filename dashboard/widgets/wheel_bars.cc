@@ -44,7 +44,7 @@ void WheelBars::draw(Canvas& canvas, const RobotView& view) const {
               ? "STALL L+R"
               : (state->stalled_left ? "STALL L" : "STALL R");
   } else if (cmd && !cmd->source.empty()) {
-    tag = "by " + cmd->source;
+    tag = std::string("by ").append(cmd->source);
     tag_attr = Attr::Dim;
   }
   internal::draw_header(canvas, title(), tag, tag_attr);

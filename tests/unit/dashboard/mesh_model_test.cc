@@ -88,7 +88,7 @@ TEST(MeshModel, ResetZeroesCountersButKeepsTheLatestSamples) {
     model.on_sample(testing::robot_state("r", 0, 0, seq, kT0), kT0);
   model.on_reader_counters(MeshTopic::RobotState, {.matched_writers = 1, .deadline_missed = 5});
   EXPECT_EQ(row_of(model.view("r", kT0), MeshTopic::RobotState).deadline_missed, 5u);
-  model.reset_counters(kT0);
+  model.reset_counters();
   const RobotView v = model.view("r", kT0);
   EXPECT_EQ(v.health[slot(MeshTopic::RobotState)].lost, 0u);
   EXPECT_EQ(v.health[slot(MeshTopic::RobotState)].received, 0u);
