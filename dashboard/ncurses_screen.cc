@@ -83,11 +83,12 @@ NcursesScreen::NcursesScreen() {
   colour_ = has_colors();
   if (colour_) {
     start_color();
-    use_default_colors();
-    init_pair(kGood, COLOR_GREEN, -1);
-    init_pair(kNotice, COLOR_YELLOW, -1);
-    init_pair(kWarn, COLOR_YELLOW, -1);
-    init_pair(kAlarm, COLOR_RED, -1);
+    // The terminal's own background where it allows that, black otherwise.
+    const short background = use_default_colors() == OK ? -1 : COLOR_BLACK;
+    init_pair(kGood, COLOR_GREEN, background);
+    init_pair(kNotice, COLOR_YELLOW, background);
+    init_pair(kWarn, COLOR_YELLOW, background);
+    init_pair(kAlarm, COLOR_RED, background);
     init_pair(kTitle, COLOR_WHITE, COLOR_BLUE);
   }
 }
