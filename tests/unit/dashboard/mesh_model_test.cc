@@ -82,6 +82,18 @@ TEST(MeshModel, RateIsSamplesPerSecondOverTheWindow) {
   EXPECT_EQ(row_of(model.view("r", kT0 + 20 * kSecond), MeshTopic::RobotState).rate_hz, 0.0);
 }
 
+TEST(MeshModel, RateIsExactWhenSamplesArriveInBatchesAtEachPoll) {
+  // Stamped at 10 Hz, taken by a dashboard polling at 4 Hz: receive times bunch up at the polls.
+  MeshModel model;
+  for (int i = 0; i < 60; ++i) {
+    const int64_t stamp = kT0 + i * kSecond / 10;
+    const int64_t poll = kT0 + ((stamp - kT0) / (kSecond / 4) + 1) * (kSecond / 4);
+    model.on_sample(testing::robot_state("r", 0, 0, static_cast<uint64_t>(i + 1), stamp), poll);
+  }
+  const RobotView v = model.view("r", kT0 + 6 * kSecond);
+  EXPECT_NEAR(row_of(v, MeshTopic::RobotState).rate_hz, 10.0, 1e-6);
+}
+
 TEST(MeshModel, ResetZeroesCountersButKeepsTheLatestSamples) {
   MeshModel model;
   for (uint64_t seq : {1, 4})
