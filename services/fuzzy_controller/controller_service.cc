@@ -70,7 +70,7 @@ class Publisher {
  public:
   explicit Publisher(Participant& participant) : command_(participant), trace_(participant) {}
 
-  void publish(const Decision& d) {
+  void publish(const Decision& d, int64_t received_ns = 0) {
     pmesh_WheelCommand command{};
     command.left_mps = static_cast<float>(d.left_mps);
     command.right_mps = static_cast<float>(d.right_mps);
@@ -100,6 +100,7 @@ class Publisher {
       rules_[i].degree = static_cast<float>(d.rules[i].degree);
     }
     borrow_into(trace.rules, std::span(rules_));
+    trace.sonar_received_ns = received_ns;
     trace_.write(trace);
   }
 
@@ -168,9 +169,10 @@ int FuzzyControllerService::run() {
   while (!context_.stop_requested()) {
     const std::size_t n = sonar.take_each(
         [&](const pmesh_SonarScan& scan, const dds_sample_info_t&) {
+          const int64_t received = now_ns();
           drain_stereo();
-          const Decision d = core_.step(snapshot_of(scan), latest_stereo, now_ns());
-          publisher.publish(d);
+          const Decision d = core_.step(snapshot_of(scan), latest_stereo, received);
+          publisher.publish(d, received);
           report(d);
           spdlog::debug(
               "scan {}: left {:.2f} right {:.2f} front {:.2f} ({}) -> fuzzy {:+.3f} {:+.3f} -> "

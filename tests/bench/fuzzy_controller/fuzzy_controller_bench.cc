@@ -1,0 +1,167 @@
+// What one fuzzy-controller step costs: the fuzzylite inference alone, a whole ControllerCore
+// step (fusion, engine, safety, turn hold), and, through real DDS against a running
+// fuzzy-controller process, the time from a SonarScan taken from DDS to the WheelCommand written
+// (the controller stamps both into its ControllerTrace), beside the round trip the benchmark sees.
+//
+//   fuzzy_controller_bench           the measurement (2000 scans through DDS)
+//   fuzzy_controller_bench --smoke   a short run for CTest (label bench)
+// The DDS domain is PMESH_TEST_DOMAIN (else 200); other arguments go to Google Benchmark.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "idl/runtime/clock.h"
+#include "idl/runtime/idl_fields.h"
+#include "idl/runtime/reader.h"
+#include "idl/runtime/writer.h"
+#include "services/fuzzy_controller/controller_core.h"
+#include "tests/support/child_process.h"
+#include "tests/support/test_environment.h"
+
+namespace pmesh::fuzzy {
+namespace {
+
+using namespace std::chrono_literals;
+
+bool g_smoke = false;
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
+  return v[std::min(i, v.size() - 1)];
+}
+
+// Inputs sweeping the universe, so every part of the rule base is exercised.
+std::vector<EngineInputs> sweep() {
+  std::vector<EngineInputs> in;
+  for (double f = 0.1; f < 3; f += 0.37)
+    for (double l = 0.1; l < 3; l += 0.41)
+      for (double r = 0.1; r < 3; r += 0.43)
+        in.push_back({l, r, f});
+  return in;
+}
+
+void BM_EngineInference(benchmark::State& state) {
+  FuzzyEngine engine = FuzzyEngine::from_file(PMESH_FUZZY_DEFAULT_RULES);
+  const std::vector<EngineInputs> inputs = sweep();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    EngineResult r = engine.evaluate(inputs[i++ % inputs.size()]);
+    benchmark::DoNotOptimize(r.left_mps);
+  }
+}
+BENCHMARK(BM_EngineInference)->Unit(benchmark::kMicrosecond);
+
+void BM_ControllerCoreStep(benchmark::State& state) {
+  ControllerCore core(FuzzyEngine::from_file(PMESH_FUZZY_DEFAULT_RULES));
+  const std::vector<EngineInputs> inputs = sweep();
+  SonarSnapshot scan;
+  scan.max_range_m = 5;
+  for (int s = 0; s < 8; ++s)
+    scan.readings.push_back({s, 1.0, true, 0.05});
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const EngineInputs& in = inputs[i++ % inputs.size()];
+    for (int s = 0; s < 8; ++s)
+      scan.readings[s].range_m = s < 2 ? in.left_front_m : s > 5 ? in.right_front_m : in.front_m;
+    const int64_t now = now_ns();
+    scan.stamp_ns = now;
+    Decision d = core.step(scan, std::nullopt, now);
+    benchmark::DoNotOptimize(d.left_mps);
+  }
+}
+BENCHMARK(BM_ControllerCoreStep)->Unit(benchmark::kMicrosecond);
+
+void BM_ScanToCommandThroughDds(benchmark::State& state) {
+  const std::string robot = "fuzzy-bench";
+  Participant participant(testing::test_participant_config(robot));
+  Writer<pmesh_SonarScan> sonar(participant);
+  Reader<pmesh_WheelCommand> commands(participant, {.qos = std::nullopt, .robot = robot});
+  Reader<pmesh_ControllerTrace> traces(participant, {.qos = std::nullopt, .robot = robot});
+  testing::ChildProcess controller({testing::program("fuzzy-controller"), "--domain",
+                                    std::to_string(testing::test_domain()), "--robot", robot,
+                                    "--no-stereo", "--log-level", "warn"});
+  if (!sonar.wait_for_readers(1, 20s) || !traces.wait_for_writers(1, 20s)) {
+    state.SkipWithError("fuzzy-controller did not join the domain");
+    return;
+  }
+  std::array<pmesh_SonarReading, 8> readings{};
+  for (int i = 0; i < 8; ++i) {
+    readings[i].index = static_cast<uint8_t>(i);
+    readings[i].range_m = 1.0f + 0.2f * static_cast<float>(i);
+    readings[i].echo = true;
+    readings[i].age_s = 0.05f;
+  }
+  pmesh_SonarScan scan{};
+  scan.max_range_m = 5;
+  scan.min_range_m = 0.15f;
+  borrow_into(scan.readings, std::span<pmesh_SonarReading>(readings));
+
+  std::vector<double> in_controller_us, round_trip_us;
+  uint64_t timeouts = 0;
+  for (auto _ : state) {
+    scan.stamp_ns = 0;
+    sonar.write(scan);
+    const uint64_t seq = scan.seq;
+    const int64_t sent = scan.stamp_ns;
+    bool seen = false;
+    for (int tries = 0; tries < 20 && !seen; ++tries) {
+      traces.take_each(
+          [&](const pmesh_ControllerTrace& t, const dds_sample_info_t&) {
+            if (t.sonar_seq != seq) return;
+            seen = true;
+            round_trip_us.push_back(static_cast<double>(now_ns() - sent) * 1e-3);
+            if (t.sonar_received_ns > 0)
+              in_controller_us.push_back(static_cast<double>(t.stamp_ns - t.sonar_received_ns) *
+                                         1e-3);
+          },
+          50ms);
+    }
+    if (!seen) ++timeouts;  // a best-effort scan lost on the way; the next one goes
+    commands.take_each([](const pmesh_WheelCommand&, const dds_sample_info_t&) {});
+  }
+  state.counters["received_to_written_p50_us"] = percentile(in_controller_us, 0.5);
+  state.counters["received_to_written_p99_us"] = percentile(in_controller_us, 0.99);
+  state.counters["round_trip_p50_us"] = percentile(round_trip_us, 0.5);
+  state.counters["round_trip_p99_us"] = percentile(round_trip_us, 0.99);
+  state.counters["lost"] = static_cast<double>(timeouts);
+  std::printf(
+      "SonarScan received -> WheelCommand written (in the controller): p50 %.1f us, p99 %.1f us; "
+      "scan written -> trace received (round trip): p50 %.1f us, p99 %.1f us; %zu samples, %llu "
+      "lost\n",
+      percentile(in_controller_us, 0.5), percentile(in_controller_us, 0.99),
+      percentile(round_trip_us, 0.5), percentile(round_trip_us, 0.99), in_controller_us.size(),
+      static_cast<unsigned long long>(timeouts));
+}
+
+}  // namespace
+}  // namespace pmesh::fuzzy
+
+int main(int argc, char** argv) {
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::string(argv[i]) == "--smoke") {
+      pmesh::fuzzy::g_smoke = true;
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  benchmark::RegisterBenchmark("BM_ScanToCommandThroughDds",
+                               pmesh::fuzzy::BM_ScanToCommandThroughDds)
+      ->Iterations(pmesh::fuzzy::g_smoke ? 50 : 2000)
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
