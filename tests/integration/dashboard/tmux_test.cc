@@ -186,6 +186,8 @@ TEST(DashboardTmux, SigtermStopsItCleanlyAndRestoresTheTerminal) {
 
 TEST(DashboardTmux, WorksOnATerminalWithoutColour) {
   FakeMesh mesh("mono-robot");
+  FakeMesh other("mono-other",
+                 KnownValues{.sonar = {4.44f, 4.44f, 4.44f, 4.44f, 4.44f, 4.44f, 4.44f, 4.44f}});
   const std::string dir = temp_dir("dashboard-mono");
   Tmux tmux(write_script(dir, "mono-robot", dir + "/pid", "vt100"));  // vt100: no colours
   ASSERT_TRUE(tmux.started());
@@ -194,6 +196,17 @@ TEST(DashboardTmux, WorksOnATerminalWithoutColour) {
   show(pane);
   EXPECT_TRUE(has(pane, "pioneer-dashboard | robot mono-robot"));
   EXPECT_TRUE(has(pane, "DEGRADED"));
+  // The keys reach it through a real terminal: tab to the other robot, p to pause.
+  // (Tab until it shows: other tests' robots on this domain may come first.)
+  for (int i = 0; i < 10 && !has(pane, "robot mono-other"); ++i) {
+    tmux.keys("Tab");
+    pane = tmux.wait_for_text("robot mono-other", 3s);
+  }
+  EXPECT_TRUE(has(pane, "robot mono-other")) << pane;
+  EXPECT_TRUE(has(pane, "0 4.44")) << pane;
+  tmux.keys("p");
+  pane = tmux.wait_for_text("PAUSED");
+  EXPECT_TRUE(has(pane, "PAUSED")) << pane;
   tmux.keys("q");
   pane = tmux.wait_for_text("modes:");
   EXPECT_TRUE(has(pane, "dashboard-exit=0")) << pane;
