@@ -203,6 +203,7 @@ void visit_fields(V& v, pmesh_ControllerTrace& s) {
   v.field("reason", s.reason);
   v.field("inference_time_s", s.inference_time_s);
   v.sequence("rules", s.rules, 128);
+  v.field("sonar_received_ns", s.sonar_received_ns);
 }
 
 template <class V>
