@@ -56,38 +56,48 @@ int main(int argc, char** argv) {
                  "evaluate the rule base for LEFT RIGHT FRONT (metres) and exit, without DDS")
       ->expected(3);
   app.add_option("--left-sonars", fusion.left_sonars, "sonars whose minimum is left_front")
+      ->check(CLI::Range(0, 31))
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--right-sonars", fusion.right_sonars, "sonars whose minimum is right_front")
+      ->check(CLI::Range(0, 31))
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--front-sonars", fusion.front_sonars,
                  "sonars whose minimum is front without stereo")
+      ->check(CLI::Range(0, 31))
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--max-reading-age", fusion.max_reading_age_s,
                  "sonar readings older than this are ignored, s")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--stereo-max-age", fusion.stereo_max_age_s,
                  "stereo results older than this are stale, s")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--front-path-half-width", fusion.front_path_half_width_m,
                  "sonar front: only echoes that can lie within this distance of the robot's axis, "
                  "m (0: all)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--blind-zone", fusion.stereo_blind_zone_m, "the camera's blind zone, m")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_flag("--no-stereo", no_stereo, "sonar only: do not read StereoObstacle");
   app.add_option("--stereo-robot", config.stereo_robot,
                  "key of the StereoObstacle samples (default: --robot)");
   app.add_option("--emergency-stop", safety.emergency_stop_m,
                  "emergency-stop distance on the forward sonars, m")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--emergency-sonars", safety.emergency_sonars, "sonars the emergency stop watches")
+      ->check(CLI::Range(0, 31))
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--scan-timeout", config.scan_timeout_s,
                  "no SonarScan for this long stops the robot, s")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--preferred-turn", preferred, "turn-hold direction before any decisive turn")
       ->check(CLI::IsMember({"left", "right"}))
