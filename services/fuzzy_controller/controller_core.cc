@@ -98,13 +98,15 @@ void ControllerCore::apply_turn_hold(Decision& d, const SonarSnapshot& sonar) {
   const double left = d.inputs.left_front.value_m;
   const double right = d.inputs.right_front.value_m;
   const bool sides_differ = std::abs(left - right) >= c.side_tie_m;
-  if (sides_differ && engine_turn != 0) {
-    // The sides clearly differ and the rule base turns decisively: it knows which way is open.
+  const int away_from_nearer = left > right ? +1 : -1;
+  if (sides_differ && engine_turn == away_from_nearer) {
+    // The sides clearly differ and the rule base turns decisively away from the nearer one.
+    // (A decisive turn towards the nearer side is the tie-break of blended rules: not taken.)
     held_turn_ = engine_turn;
   } else if (held_turn_ == 0) {
     // Start of a blockage: away from the nearer side, else towards the more open forward
     // sonars, else the preferred way.
-    held_turn_ = sides_differ ? (left > right ? +1 : -1) : more_open_side(sonar);
+    held_turn_ = sides_differ ? away_from_nearer : more_open_side(sonar);
   }
   const char* way = held_turn_ > 0 ? "left" : "right";
   if (engine_turn == held_turn_) return;
