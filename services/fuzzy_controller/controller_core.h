@@ -6,8 +6,9 @@
 // sides alike the rule base can only turn its preferred way (left) or, where rules blend, cancel
 // out. The core therefore holds one turn direction while the front is blocked
 // (front < blocked_front_m) until it is open again (front >= release_front_m):
-//   - when the sides differ by side_tie_m or more and the rule base turns decisively, its
-//     direction is taken (it knows which side is open);
+//   - when the sides differ by side_tie_m or more and the rule base turns decisively away from
+//     the nearer side, its direction is taken (a decisive turn towards the nearer side is the
+//     left tie-break of blended rules, and is not);
 //   - otherwise, at the start of a blockage, away from the nearer side when the sides differ,
 //     else towards the side whose forward sonars (2, 3 vs 4, 5) read farther, else the preferred
 //     direction;

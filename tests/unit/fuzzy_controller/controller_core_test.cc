@@ -109,6 +109,18 @@ TEST(ControllerCore, TurnHoldKeepsTheLastDecisiveDirection) {
   }
 }
 
+TEST(ControllerCore, TurnHoldIgnoresADecisiveTurnTowardsTheNearerSide) {
+  ControllerCore core = make_core();
+  Decision d = core.step(scan({0.3, 0.3, 0.3, 0.3, 0.3, 0.3, 3, 3}), std::nullopt, kNow);
+  ASSERT_GT(d.left_mps, d.right_mps);  // right, away from the near left
+  // Blended rules (the left tie-break) turn left, towards the nearer left side: mirrored.
+  d = core.step(scan({0.44, 0.44, 0.44, 0.44, 0.44, 0.44, 0.64, 0.64}), std::nullopt, kNow);
+  ASSERT_GT(d.fuzzy_right_mps - d.fuzzy_left_mps, 2 * core.config().turn_hold.min_turn_mps);
+  EXPECT_DOUBLE_EQ(d.left_mps, d.fuzzy_right_mps);
+  EXPECT_DOUBLE_EQ(d.right_mps, d.fuzzy_left_mps);
+  EXPECT_NE(d.reason.find("keeping the right turn"), std::string::npos) << d.reason;
+}
+
 TEST(ControllerCore, TurnHoldCanBeDisabledAndNeverActsWhenTheFrontIsOpen) {
   ControllerConfig config;
   config.turn_hold.enabled = false;
