@@ -12,7 +12,7 @@
 namespace pmesh::stereo {
 namespace {
 
-constexpr int kPad = 64;  // extra zero columns right of each float image (see correlate_row)
+constexpr int kPad = 64;  // extra zero words right of each pair row (see correlate_pairs)
 
 int round_up8(int k) {
   return (k + 7) & ~7;
@@ -20,63 +20,90 @@ int round_up8(int k) {
 
 }  // namespace
 
-// One image prepared for matching: a float copy with padded rows, and the inverse norm of the
-// window around every pixel (0 where the window is flat).
+// One image prepared for matching: its pixels as 16-bit pairs (see internal/correlate.h) in
+// padded rows, the inverse norm of the window around every pixel (0 where the window is flat)
+// and, for zero-mean windows, each window's exact intensity sum.
 struct WindowMatcher::Level {
   int n = 0;
   int h = 0;
+  int pairs_per_row = 0;  // (n + 1) / 2
   int width = 0;
   int height = 0;
   bool zero_mean = false;
-  cv::Mat padded;    // CV_32F, height x (width + kPad)
+  cv::Mat gray;      // CV_8U, the image itself (shared, not copied)
+  cv::Mat pairs;     // CV_32S, height x (width + kPad)
   cv::Mat inv_norm;  // CV_32F, height x width
-  cv::Mat mean;      // CV_32F, window means (zero-mean windows only)
+  cv::Mat sums;      // CV_32S, window sums (zero-mean windows only)
   std::vector<int> int_scratch;
   std::vector<float> float_scratch;
 
-  const float* row(int y) const { return padded.ptr<float>(y); }
-  std::size_t stride() const { return padded.step1(); }
+  std::size_t stride() const { return pairs.step1(); }
   // Smallest squared norm that is not "flat": a standard deviation of half a gray level for
   // zero-mean windows, anything but black for raw ones.
   float min_norm2() const { return zero_mean ? 0.25f * n * n : 1e-3f; }
 
-  void prepare(const cv::Mat& gray, int window, bool zm) {
+  void prepare(const cv::Mat& image, int window, bool zm) {
     n = window;
     h = window / 2;
+    pairs_per_row = (window + 1) / 2;
     zero_mean = zm;
-    width = gray.cols;
-    height = gray.rows;
-    if (padded.rows != height || padded.cols != width + kPad) {
-      padded.create(height, width + kPad, CV_32F);
-      padded.colRange(width, width + kPad).setTo(0);
+    gray = image;
+    width = image.cols;
+    height = image.rows;
+    if (pairs.rows != height || pairs.cols != width + kPad) {
+      pairs.create(height, width + kPad, CV_32S);
+      pairs.colRange(width, width + kPad).setTo(0);
     }
-    cv::Mat roi = padded.colRange(0, width);
-    gray.convertTo(roi, CV_32F);
-    internal::window_inverse_norms(gray, n, zero_mean, min_norm2(), inv_norm, int_scratch,
-                                   float_scratch, zero_mean ? &mean : nullptr);
+    for (int y = 0; y < height; ++y)
+      internal::make_pair_row(image.ptr<uint8_t>(y), width, pairs.ptr<int32_t>(y));
+    internal::window_inverse_norms(image, n, zero_mean, min_norm2(), inv_norm, int_scratch,
+                                   float_scratch, zero_mean ? &sums : nullptr);
   }
 
-  // Copies the window around (x, y) into w (minus its mean when zero_mean); returns the
-  // window's inverse norm, 0 for a flat window (then w is left alone).
-  float extract(int x, int y, float* w) const {
+  // Copies the window around (x, y) into w as pair words (rows of pairs_per_row words, the odd
+  // last column's high lane zeroed) and its intensity sum into `sum`; returns the window's
+  // inverse norm, 0 for a flat window (then w is left alone).
+  float extract(int x, int y, int32_t* w, int& sum) const {
     const float inv = inv_norm.ptr<float>(y)[x];
     if (inv == 0) return 0;
-    const float m = zero_mean ? mean.ptr<float>(y)[x] : 0.0f;
+    sum = zero_mean ? sums.ptr<int>(y)[x] : 0;
+    const int np = pairs_per_row;
     for (int r = 0; r < n; ++r) {
-      const float* p = row(y - h + r) + x - h;
-      float* wr = w + r * n;
-      for (int c = 0; c < n; ++c)
-        wr[c] = p[c] - m;
+      const int32_t* p = pairs.ptr<int32_t>(y - h + r) + x - h;
+      int32_t* wr = w + r * np;
+      for (int i = 0; i < np; ++i)
+        wr[i] = p[2 * i];
+      if (n % 2 == 1) wr[np - 1] &= 0xffff;
     }
     return inv;
   }
 
-  // scores[k] = cosine of w (inverse norm inv1) with the window at (j0 + k, y), k < count.
-  void scores(const float* w, float inv1, int y, int j0, int count, float* out) const {
-    internal::correlate_row(w, n, row(y - h) + (j0 - h), stride(), count, out);
+  // scores[k] = cosine of w (intensity sum sum1, inverse norm inv1) with the window at
+  // (j0 + k, y), k < count. The zero-mean dot product is sum(a b) - sum(a) sum(b) / n^2, formed
+  // exactly in integers (n^2 sum(a b) - sum(a) sum(b)) before the one rounding to float.
+  void scores(const int32_t* w, int sum1, float inv1, int y, int j0, int count, int32_t* dots,
+              float* out) const {
+    internal::correlate_pairs(w, n, pairs_per_row, pairs.ptr<int32_t>(y - h) + (j0 - h), stride(),
+                              count, dots);
     const float* in = inv_norm.ptr<float>(y) + j0;
-    for (int k = 0; k < count; ++k)
-      out[k] *= inv1 * in[k];
+    if (!zero_mean) {
+      for (int k = 0; k < count; ++k)
+        out[k] = static_cast<float>(dots[k]) * inv1 * in[k];
+      return;
+    }
+    const int* sb = sums.ptr<int>(y) + j0;
+    const int nn = n * n;
+    const float scale = inv1 / static_cast<float>(nn);
+    if (n <= 13) {
+      // n^4 255^2 < 2^31: 32-bit integers are exact (and vectorise).
+      for (int k = 0; k < count; ++k)
+        out[k] = static_cast<float>(nn * dots[k] - sum1 * sb[k]) * scale * in[k];
+    } else {
+      for (int k = 0; k < count; ++k)
+        out[k] = static_cast<float>(static_cast<int64_t>(nn) * dots[k] -
+                                    static_cast<int64_t>(sum1) * sb[k]) *
+                 scale * in[k];
+    }
   }
 };
 
@@ -114,8 +141,9 @@ WindowMatcher::WindowMatcher(MatcherOptions options) : options_(options), levels
     throw std::invalid_argument("coarse candidates must be between 1 and 16");
   }
   if (options_.fine_radius < 1) throw std::invalid_argument("fine radius must be at least 1");
-  window_.resize(static_cast<std::size_t>(options_.window) * options_.window);
+  window_.resize(static_cast<std::size_t>(options_.window) * (options_.window + 1) / 2);
   scores_.resize(static_cast<std::size_t>(round_up8(options_.max_disparity + 1) + 16));
+  dots_.resize(scores_.size());
 }
 
 WindowMatcher::~WindowMatcher() = default;
@@ -141,7 +169,8 @@ void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
     levels_[3].prepare(half_right, nc, options_.zero_mean);
     for (auto& cache : caches_)
       cache.resize(half_left.cols, half_left.rows, options_.coarse_candidates);
-    window_.resize(std::max<std::size_t>(window_.size(), static_cast<std::size_t>(nc) * nc));
+    window_.resize(
+        std::max<std::size_t>(window_.size(), static_cast<std::size_t>(nc) * (nc + 1) / 2));
   }
 }
 
@@ -165,7 +194,8 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   }
   cache.stamp[idx] = frame_;
   cache.count[idx] = 0;
-  const float inv1 = source.extract(xc, yc, window_.data());
+  int sum1 = 0;
+  const float inv1 = source.extract(xc, yc, window_.data(), sum1);
   if (inv1 == 0) return;
   const int dlo = options_.min_disparity / 2;
   const int dhi = (options_.max_disparity + 1) / 2;
@@ -176,7 +206,7 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   if (jhi < jlo) return;
   const int k_count = jhi - jlo + 1;
   float* s = scores_.data();
-  target.scores(window_.data(), inv1, yc, jlo, k_count, s);
+  target.scores(window_.data(), sum1, inv1, yc, jlo, k_count, dots_.data(), s);
   const int slots = cache.slots;
   if (slots == 1) {
     // The global maximum is the best local maximum: a plain argmax.
@@ -228,7 +258,8 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
     coarse_candidates(*coarse_source, *coarse_target, *cache, x, y, forward, coarse, coarse_count);
   }
   // The window is extracted after the coarse search, which uses the same scratch buffer.
-  const float inv1 = source.extract(x, y, window_.data());
+  int sum1 = 0;
+  const float inv1 = source.extract(x, y, window_.data(), sum1);
   if (inv1 == 0) return false;
   const int dmin = options_.min_disparity;
   const int dmax = options_.max_disparity;
@@ -244,7 +275,7 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
     jhi = std::min(jhi, target.width - 1 - h);
     if (jhi < jlo) return;
     const int k_count = jhi - jlo + 1;
-    target.scores(window_.data(), inv1, y, jlo, k_count, s);
+    target.scores(window_.data(), sum1, inv1, y, jlo, k_count, dots_.data(), s);
     for (int k = 0; k < k_count; ++k) {
       if (s[k] > best) {
         best = s[k];
@@ -307,7 +338,7 @@ WindowMatcher::Outcome WindowMatcher::match_pixel(cv::Point p, Match& out) {
 
 void WindowMatcher::match(const std::vector<cv::Point>& pixels, std::vector<Match>& out,
                           MatchStats* stats) {
-  if (levels_[0].padded.empty()) throw std::logic_error("WindowMatcher::match before set_images");
+  if (levels_[0].pairs.empty()) throw std::logic_error("WindowMatcher::match before set_images");
   out.clear();
   MatchStats local;
   for (const cv::Point& p : pixels) {
@@ -337,7 +368,7 @@ void WindowMatcher::match(const std::vector<cv::Point>& pixels, std::vector<Matc
 }
 
 std::optional<Match> WindowMatcher::match_one(cv::Point left_pixel) {
-  if (levels_[0].padded.empty())
+  if (levels_[0].pairs.empty())
     throw std::logic_error("WindowMatcher::match_one before set_images");
   Match m;
   if (match_pixel(left_pixel, m) == Outcome::kMatched) return m;
@@ -359,8 +390,8 @@ float WindowMatcher::similarity(cv::Point p, int disparity) const {
   if (options_.zero_mean) {
     for (int dy = -h; dy <= h; ++dy) {
       for (int dx = -h; dx <= h; ++dx) {
-        ml += l.row(p.y + dy)[p.x + dx];
-        mr += r.row(p.y + dy)[xr + dx];
+        ml += l.gray.at<uint8_t>(p.y + dy, p.x + dx);
+        mr += r.gray.at<uint8_t>(p.y + dy, xr + dx);
       }
     }
     ml /= n * n;
@@ -369,8 +400,8 @@ float WindowMatcher::similarity(cv::Point p, int disparity) const {
   double dot = 0, nl = 0, nr = 0;
   for (int dy = -h; dy <= h; ++dy) {
     for (int dx = -h; dx <= h; ++dx) {
-      const double a = l.row(p.y + dy)[p.x + dx] - ml;
-      const double b = r.row(p.y + dy)[xr + dx] - mr;
+      const double a = l.gray.at<uint8_t>(p.y + dy, p.x + dx) - ml;
+      const double b = r.gray.at<uint8_t>(p.y + dy, xr + dx) - mr;
       dot += a * b;
       nl += a * a;
       nr += b * b;

@@ -11,8 +11,9 @@
 //                   left-right disparities agree;
 //   coarse_to_fine  fewer, better candidates: search a half-resolution pair first, then only
 //                   around its best few disparities at full resolution.
-// Speed: window norms come from box filters computed once per frame; the inner loop runs over
-// contiguous candidate positions of one image row (vectorisable), with no allocation per pixel.
+// Speed: window norms and sums come from one pass of running sums per frame; the inner loop is an
+// exact 16-bit integer multiply-add over contiguous candidate positions of one image row, two
+// window columns per instruction, with no allocation per pixel.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -93,8 +94,9 @@ class WindowMatcher {
   MatcherOptions options_;
   std::vector<Level> levels_;        // [0] left, [1] right, [2] coarse left, [3] coarse right
   std::vector<CoarseCache> caches_;  // forward, reverse
-  std::vector<float> window_;        // scratch: one window vector
+  std::vector<int32_t> window_;      // scratch: one window, as 16-bit pairs
   std::vector<float> scores_;        // scratch: one row of candidate scores
+  std::vector<int32_t> dots_;        // scratch: one row of integer dot products
   uint32_t frame_ = 0;
 };
 

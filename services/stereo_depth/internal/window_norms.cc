@@ -8,13 +8,13 @@ namespace pmesh::stereo::internal {
 
 void window_inverse_norms(const cv::Mat& gray, int n, bool zero_mean, float min_norm2,
                           cv::Mat& inv_norm, std::vector<int>& scratch, std::vector<float>& energy,
-                          cv::Mat* mean) {
+                          cv::Mat* sums) {
   CV_Assert(gray.type() == CV_8UC1 && n % 2 == 1 && gray.cols >= n && gray.rows >= n);
   const int w = gray.cols, h = gray.rows, half = n / 2;
   inv_norm.create(h, w, CV_32F);
-  if (mean != nullptr) {
-    mean->create(h, w, CV_32F);
-    mean->setTo(0);
+  if (sums != nullptr) {
+    sums->create(h, w, CV_32S);
+    sums->setTo(0);
   }
   scratch.assign(static_cast<std::size_t>(2 * w), 0);
   energy.resize(static_cast<std::size_t>(w));
@@ -50,12 +50,12 @@ void window_inverse_norms(const cv::Mat& gray, int n, bool zero_mean, float min_
       ss += col_sq[c];
     }
     float* e = energy.data();
-    float* mean_row = mean != nullptr ? mean->ptr<float>(y) : nullptr;
+    int* sum_row = sums != nullptr ? sums->ptr<int>(y) : nullptr;
     for (int x = half;; ++x) {
       // n^2 times the zero-mean energy is an exact integer; only the final scaling rounds.
       e[x] = zero_mean ? static_cast<float>(nn * ss - static_cast<long long>(s) * s) * inv_nn
                        : static_cast<float>(ss);
-      if (mean_row != nullptr) mean_row[x] = static_cast<float>(s) * inv_nn;
+      if (sum_row != nullptr) sum_row[x] = s;
       if (x + half + 1 >= w) break;
       s += col[x + half + 1] - col[x - half];
       ss += col_sq[x + half + 1] - col_sq[x - half];

@@ -10,9 +10,10 @@
 
 namespace pmesh::stereo::internal {
 
-// `mean`, when given, receives each window's mean (0 where the window does not fit).
+// `sums`, when given, receives each window's sum of intensities as CV_32S (0 where the window
+// does not fit): exact, so the zero-mean correlation can be formed in integers.
 void window_inverse_norms(const cv::Mat& gray, int n, bool zero_mean, float min_norm2,
                           cv::Mat& inv_norm, std::vector<int>& scratch,
-                          std::vector<float>& row_scratch, cv::Mat* mean = nullptr);
+                          std::vector<float>& row_scratch, cv::Mat* sums = nullptr);
 
 }  // namespace pmesh::stereo::internal
