@@ -10,6 +10,8 @@ int64_t now_ns() {
   return static_cast<int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-double age_seconds(int64_t stamp_ns) { return (now_ns() - stamp_ns) * 1e-9; }
+double age_seconds(int64_t stamp_ns) {
+  return (now_ns() - stamp_ns) * 1e-9;
+}
 
 }  // namespace pmesh

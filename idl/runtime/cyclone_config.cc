@@ -25,7 +25,8 @@ std::string resolve_cyclone_config(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   if (text.str().find("<CycloneDDS") == std::string::npos) {
-    throw std::runtime_error("Cyclone DDS config '" + file + "': no <CycloneDDS> element; not a Cyclone config file");
+    throw std::runtime_error("Cyclone DDS config '" + file +
+                             "': no <CycloneDDS> element; not a Cyclone config file");
   }
   return text.str();
 }

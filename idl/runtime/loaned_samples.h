@@ -25,7 +25,8 @@ class LoanedSamples {
   // Takes up to kMaxSamples from `reader` without waiting.
   explicit LoanedSamples(dds_entity_t reader) : reader_(reader) {
     buffers_.fill(nullptr);
-    const dds_return_t n = dds_take(reader, buffers_.data(), infos_.data(), kMaxSamples, kMaxSamples);
+    const dds_return_t n =
+        dds_take(reader, buffers_.data(), infos_.data(), kMaxSamples, kMaxSamples);
     count_ = n > 0 ? static_cast<std::size_t>(n) : 0;
   }
   ~LoanedSamples() { release(); }
@@ -62,7 +63,8 @@ class LoanedSamples {
 
    private:
     void skip_invalid() {
-      while (i_ < owner_->count_ && !owner_->infos_[i_].valid_data) ++i_;
+      while (i_ < owner_->count_ && !owner_->infos_[i_].valid_data)
+        ++i_;
     }
     const LoanedSamples* owner_;
     std::size_t i_;

@@ -39,15 +39,17 @@ Participant::Participant(ParticipantConfig config) : config_(std::move(config)) 
                                 " is out of range 0..230 (Cyclone's port numbering)");
   }
   domain_ = Domain::get(config_.domain_id, config_.cyclone_config_path);
-  participant_ = Entity(check_dds(dds_create_participant(static_cast<dds_domainid_t>(config_.domain_id), nullptr, nullptr),
-                                  "creating DDS participant on domain " + std::to_string(config_.domain_id)));
+  participant_ = Entity(check_dds(
+      dds_create_participant(static_cast<dds_domainid_t>(config_.domain_id), nullptr, nullptr),
+      "creating DDS participant on domain " + std::to_string(config_.domain_id)));
 }
 
 Participant::~Participant() {
   participant_.reset();  // before the domain, which may go with it
 }
 
-QosSettings Participant::qos_for(std::string_view topic, QosKind kind, std::chrono::nanoseconds nominal_period) const {
+QosSettings Participant::qos_for(std::string_view topic, QosKind kind,
+                                 std::chrono::nanoseconds nominal_period) const {
   return apply_overrides(default_qos(kind, nominal_period), topic, config_.qos_overrides);
 }
 

@@ -34,7 +34,8 @@ class Participant {
   const std::string& robot() const { return config_.robot; }
 
   // The QoS a topic of this kind gets here: its profile with this process's overrides applied.
-  QosSettings qos_for(std::string_view topic, QosKind kind, std::chrono::nanoseconds nominal_period) const;
+  QosSettings qos_for(std::string_view topic, QosKind kind,
+                      std::chrono::nanoseconds nominal_period) const;
 
  private:
   class Domain;

@@ -16,8 +16,10 @@ using std::chrono::nanoseconds;
 constexpr auto kMaxBlocking = milliseconds(100);
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -70,48 +72,62 @@ QosOverride parse_qos_override(std::string_view spec) {
   if (colon != std::string_view::npos) {
     o.topic = std::string(trim(body.substr(0, colon)));
     body = body.substr(colon + 1);
-    if (o.topic.empty()) throw std::invalid_argument("QoS override '" + std::string(spec) + "': empty topic before ':'");
+    if (o.topic.empty())
+      throw std::invalid_argument("QoS override '" + std::string(spec) +
+                                  "': empty topic before ':'");
   }
-  if (trim(body).empty()) throw std::invalid_argument("QoS override '" + std::string(spec) + "': no key=value given");
+  if (trim(body).empty())
+    throw std::invalid_argument("QoS override '" + std::string(spec) + "': no key=value given");
   while (!body.empty()) {
     const auto comma = body.find(',');
     const std::string_view item = trim(body.substr(0, comma));
     body = comma == std::string_view::npos ? std::string_view() : body.substr(comma + 1);
     const auto eq = item.find('=');
     if (eq == std::string_view::npos) {
-      throw std::invalid_argument("QoS override '" + std::string(spec) + "': '" + std::string(item) +
-                                  "' is not key=value");
+      throw std::invalid_argument("QoS override '" + std::string(spec) + "': '" +
+                                  std::string(item) + "' is not key=value");
     }
     const std::string_view key = trim(item.substr(0, eq));
     const std::string_view value = trim(item.substr(eq + 1));
     if (key == "reliability") {
-      if (value == "reliable") o.reliability = Reliability::Reliable;
-      else if (value == "best-effort" || value == "besteffort") o.reliability = Reliability::BestEffort;
-      else throw std::invalid_argument("QoS reliability: '" + std::string(value) + "' is not reliable or best-effort");
+      if (value == "reliable")
+        o.reliability = Reliability::Reliable;
+      else if (value == "best-effort" || value == "besteffort")
+        o.reliability = Reliability::BestEffort;
+      else
+        throw std::invalid_argument("QoS reliability: '" + std::string(value) +
+                                    "' is not reliable or best-effort");
     } else if (key == "depth") {
       int depth = -1;
       auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), depth);
       if (ec != std::errc() || end != value.data() + value.size() || depth < 0 || depth > 100000) {
-        throw std::invalid_argument("QoS depth: '" + std::string(value) + "' is not a count from 0 (keep all) to 100000");
+        throw std::invalid_argument("QoS depth: '" + std::string(value) +
+                                    "' is not a count from 0 (keep all) to 100000");
       }
       o.history_depth = depth;
     } else if (key == "durability") {
-      if (value == "transient-local") o.transient_local = true;
-      else if (value == "volatile") o.transient_local = false;
-      else throw std::invalid_argument("QoS durability: '" + std::string(value) + "' is not volatile or transient-local");
+      if (value == "transient-local")
+        o.transient_local = true;
+      else if (value == "volatile")
+        o.transient_local = false;
+      else
+        throw std::invalid_argument("QoS durability: '" + std::string(value) +
+                                    "' is not volatile or transient-local");
     } else if (key == "deadline") {
       o.deadline = parse_duration(key, value);
     } else if (key == "lifespan") {
       o.lifespan = parse_duration(key, value);
     } else {
-      throw std::invalid_argument("QoS override '" + std::string(spec) + "': unknown key '" + std::string(key) +
+      throw std::invalid_argument("QoS override '" + std::string(spec) + "': unknown key '" +
+                                  std::string(key) +
                                   "' (reliability, depth, durability, deadline, lifespan)");
     }
   }
   return o;
 }
 
-QosSettings apply_overrides(QosSettings s, std::string_view topic, const std::vector<QosOverride>& overrides) {
+QosSettings apply_overrides(QosSettings s, std::string_view topic,
+                            const std::vector<QosOverride>& overrides) {
   for (const auto& o : overrides) {
     if (!o.topic.empty() && o.topic != topic) continue;
     if (o.reliability) s.reliability = *o.reliability;
@@ -126,8 +142,9 @@ QosSettings apply_overrides(QosSettings s, std::string_view topic, const std::ve
 std::string describe(const QosSettings& s) {
   std::ostringstream out;
   out << (s.reliability == Reliability::Reliable ? "reliable" : "best-effort") << ' '
-      << (s.history_depth == 0 ? std::string("keep-all") : "keep-last-" + std::to_string(s.history_depth)) << ' '
-      << (s.transient_local ? "transient-local" : "volatile");
+      << (s.history_depth == 0 ? std::string("keep-all")
+                               : "keep-last-" + std::to_string(s.history_depth))
+      << ' ' << (s.transient_local ? "transient-local" : "volatile");
   if (s.deadline) out << " deadline=" << s.deadline->count() * 1e-9 << "s";
   if (s.lifespan) out << " lifespan=" << s.lifespan->count() * 1e-9 << "s";
   return out.str();
@@ -136,14 +153,19 @@ std::string describe(const QosSettings& s) {
 QosPtr make_dds_qos(const QosSettings& s) {
   QosPtr q(dds_create_qos());
   dds_qset_reliability(q.get(),
-                       s.reliability == Reliability::Reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
+                       s.reliability == Reliability::Reliable ? DDS_RELIABILITY_RELIABLE
+                                                              : DDS_RELIABILITY_BEST_EFFORT,
                        std::chrono::duration_cast<nanoseconds>(kMaxBlocking).count());
-  if (s.history_depth == 0) dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
-  else dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, s.history_depth);
-  dds_qset_durability(q.get(), s.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  if (s.history_depth == 0)
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
+  else
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, s.history_depth);
+  dds_qset_durability(q.get(),
+                      s.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   if (s.transient_local) {
     // What a late joiner receives: the last `depth` samples of each instance.
-    dds_qset_durability_service(q.get(), 0, s.history_depth == 0 ? DDS_HISTORY_KEEP_ALL : DDS_HISTORY_KEEP_LAST,
+    dds_qset_durability_service(q.get(), 0,
+                                s.history_depth == 0 ? DDS_HISTORY_KEEP_ALL : DDS_HISTORY_KEEP_LAST,
                                 s.history_depth == 0 ? 1 : s.history_depth, DDS_LENGTH_UNLIMITED,
                                 DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   }

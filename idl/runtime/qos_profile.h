@@ -4,8 +4,9 @@
 //   kind            reliability   history      other
 //   sensor data     best effort   keep last 1  deadline a little over the sensor period
 //   camera frames   best effort   keep last 1  large samples, fragmented by DDS
-//   wheel commands  reliable      keep last 1  deadline and lifespan: stale commands never move the robot
-//   state/status    reliable      keep last 1  transient-local, so late joiners see the last value
+//   wheel commands  reliable      keep last 1  deadline and lifespan: stale commands never move the
+//   robot state/status    reliable      keep last 1  transient-local, so late joiners see the last
+//   value
 //
 // A reader matches a writer only when the writer offers at least what the reader requests:
 // reliable satisfies best effort but not the other way round, and the writer's deadline must be

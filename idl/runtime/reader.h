@@ -34,12 +34,16 @@ class Reader {
   using Callback = std::function<void(Reader&)>;
 
   explicit Reader(Participant& participant, ReaderOptions options = {})
-      : topic_(participant), options_(std::move(options)), qos_(options_.qos.value_or(topic_.qos())) {
+      : topic_(participant),
+        options_(std::move(options)),
+        qos_(options_.qos.value_or(topic_.qos())) {
     auto dds_qos = make_dds_qos(qos_);
-    reader_ = Entity(check_dds(dds_create_reader(participant.handle(), topic_.handle(), dds_qos.get(), nullptr),
-                               "creating reader for " + std::string(Topic<T>::name())));
+    reader_ = Entity(
+        check_dds(dds_create_reader(participant.handle(), topic_.handle(), dds_qos.get(), nullptr),
+                  "creating reader for " + std::string(Topic<T>::name())));
     waitset_ = Entity(check_dds(dds_create_waitset(participant.handle()), "creating waitset"));
-    condition_ = Entity(check_dds(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "creating read condition"));
+    condition_ = Entity(check_dds(dds_create_readcondition(reader_.get(), DDS_ANY_STATE),
+                                  "creating read condition"));
     check_dds(dds_waitset_attach(waitset_.get(), condition_.get(), 0), "attaching read condition");
   }
 

@@ -22,7 +22,8 @@ class Topic {
     // The topic carries the profile too: readers and writers created with default QoS would
     // inherit it.
     auto qos = make_dds_qos(qos_);
-    topic_ = Entity(check_dds(dds_create_topic(participant.handle(), Traits::descriptor(), name.c_str(), qos.get(), nullptr),
+    topic_ = Entity(check_dds(dds_create_topic(participant.handle(), Traits::descriptor(),
+                                               name.c_str(), qos.get(), nullptr),
                               "creating topic " + name));
   }
 

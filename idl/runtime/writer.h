@@ -24,8 +24,9 @@ class Writer {
   explicit Writer(Participant& participant, std::optional<QosSettings> qos = std::nullopt)
       : topic_(participant), qos_(qos.value_or(topic_.qos())) {
     auto dds_qos = make_dds_qos(qos_);
-    writer_ = Entity(check_dds(dds_create_writer(participant.handle(), topic_.handle(), dds_qos.get(), nullptr),
-                               "creating writer for " + std::string(Topic<T>::name())));
+    writer_ = Entity(
+        check_dds(dds_create_writer(participant.handle(), topic_.handle(), dds_qos.get(), nullptr),
+                  "creating writer for " + std::string(Topic<T>::name())));
   }
 
   // Stamps seq (always), stamp_ns (when 0) and robot (when empty), then publishes.

@@ -9,29 +9,34 @@ ParticipantConfig CommonOptions::participant_config() const {
   config.domain_id = domain;
   config.robot = robot;
   config.cyclone_config_path = cdds_config;
-  for (const auto& spec : qos) config.qos_overrides.push_back(parse_qos_override(spec));
+  for (const auto& spec : qos)
+    config.qos_overrides.push_back(parse_qos_override(spec));
   return config;
 }
 
 void add_common_options(CLI::App& app, CommonOptions& options, const std::string& program) {
   app.set_version_flag("--version", program + " (pioneer-mesh) " + project_version());
-  app.add_option("--domain", options.domain, "DDS domain id (0-230); every service of one mesh uses the same")
+  app.add_option("--domain", options.domain,
+                 "DDS domain id (0-230); every service of one mesh uses the same")
       ->check(CLI::Range(0, 230))
       ->envname("PMESH_DOMAIN")
       ->capture_default_str();
-  app.add_option("--robot", options.robot, "Robot name: the key of every sample this program writes or reads")
+  app.add_option("--robot", options.robot,
+                 "Robot name: the key of every sample this program writes or reads")
       ->envname("PMESH_ROBOT")
       ->capture_default_str();
   app.add_option("--cdds-config", options.cdds_config,
-                 "Cyclone DDS XML config file (default: PMESH_CDDS_CONFIG, else the built-in loopback profile)")
+                 "Cyclone DDS XML config file (default: PMESH_CDDS_CONFIG, else the built-in "
+                 "loopback profile)")
       ->check(CLI::ExistingFile);
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();
-  app.add_option("--qos", options.qos,
-                 "QoS override [TOPIC:]key=value[,key=value]; keys: reliability (reliable|best-effort), "
-                 "depth (N, 0 = keep all), durability (volatile|transient-local), deadline (s|none), "
-                 "lifespan (s|none). Repeatable; later ones win.")
+  app.add_option(
+         "--qos", options.qos,
+         "QoS override [TOPIC:]key=value[,key=value]; keys: reliability (reliable|best-effort), "
+         "depth (N, 0 = keep all), durability (volatile|transient-local), deadline (s|none), "
+         "lifespan (s|none). Repeatable; later ones win.")
       ->each([](const std::string& spec) {
         // CLI11 turns only its own ValidationError into a usage error; anything else escaping
         // the parser would abort the program.
@@ -43,6 +48,8 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
       });
 }
 
-const char* project_version() { return internal::kProjectVersion; }
+const char* project_version() {
+  return internal::kProjectVersion;
+}
 
 }  // namespace pmesh

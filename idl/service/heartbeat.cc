@@ -6,7 +6,8 @@
 
 namespace pmesh {
 
-Heartbeat::Heartbeat(Participant& participant, std::string service, std::chrono::milliseconds period)
+Heartbeat::Heartbeat(Participant& participant, std::string service,
+                     std::chrono::milliseconds period)
     : writer_(participant), service_(std::move(service)), period_(period) {
   publish();
   thread_ = std::thread([this] { run(); });
@@ -58,7 +59,8 @@ void Heartbeat::publish() {
   gethostname(host, sizeof host - 1);
   set_text(status.host, host);
   set_text(status.version, project_version());
-  status.uptime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  status.uptime_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   try {
     writer_.write(status);
   } catch (const DdsError&) {

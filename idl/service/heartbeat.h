@@ -17,7 +17,8 @@ namespace pmesh {
 
 class Heartbeat {
  public:
-  Heartbeat(Participant& participant, std::string service, std::chrono::milliseconds period = std::chrono::seconds(1));
+  Heartbeat(Participant& participant, std::string service,
+            std::chrono::milliseconds period = std::chrono::seconds(1));
   ~Heartbeat();
   Heartbeat(const Heartbeat&) = delete;
   Heartbeat& operator=(const Heartbeat&) = delete;

@@ -9,7 +9,9 @@
 namespace pmesh {
 
 ServiceContext::ServiceContext(std::string service, const CommonOptions& options)
-    : service_(std::move(service)), participant_(options.participant_config()), heartbeat_(participant_, service_) {}
+    : service_(std::move(service)),
+      participant_(options.participant_config()),
+      heartbeat_(participant_, service_) {}
 
 int run_service(const std::string& service, const CommonOptions& options,
                 const std::function<int(ServiceContext&)>& body) {
@@ -22,7 +24,8 @@ int run_service(const std::string& service, const CommonOptions& options,
   }
   try {
     ServiceContext context(service, options);
-    spdlog::info("{} {} for robot '{}' on DDS domain {}", service, project_version(), options.robot, options.domain);
+    spdlog::info("{} {} for robot '{}' on DDS domain {}", service, project_version(), options.robot,
+                 options.domain);
     context.set_state(pmesh_SERVICE_RUNNING);
     const int code = body(context);
     context.set_state(pmesh_SERVICE_STOPPING);

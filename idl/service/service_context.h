@@ -43,7 +43,9 @@ class ServiceContext {
   bool wait_for(std::chrono::nanoseconds duration) { return ShutdownSignal::wait_for(duration); }
 
   // What the heartbeat reports.
-  void set_state(pmesh_ServiceState state, std::string message = {}) { heartbeat_.set_state(state, std::move(message)); }
+  void set_state(pmesh_ServiceState state, std::string message = {}) {
+    heartbeat_.set_state(state, std::move(message));
+  }
 
  private:
   std::string service_;

@@ -48,15 +48,21 @@ void ShutdownSignal::install() {
   });
 }
 
-bool ShutdownSignal::requested() { return g_requested.load(); }
+bool ShutdownSignal::requested() {
+  return g_requested.load();
+}
 
-void ShutdownSignal::request() { notify(); }
+void ShutdownSignal::request() {
+  notify();
+}
 
 bool ShutdownSignal::wait_for(std::chrono::nanoseconds duration) {
   std::unique_lock lock(g_mutex);
   return !g_cv.wait_for(lock, duration, [] { return g_requested.load(); });
 }
 
-int ShutdownSignal::signal_number() { return g_signal.load(); }
+int ShutdownSignal::signal_number() {
+  return g_signal.load();
+}
 
 }  // namespace pmesh

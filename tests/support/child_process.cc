@@ -54,9 +54,11 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, std::vector<std::strin
     dup2(in, 0);
     dup2(out, 1);
     dup2(err, 2);
-    for (const auto& kv : extra_env) putenv(const_cast<char*>(kv.c_str()));
+    for (const auto& kv : extra_env)
+      putenv(const_cast<char*>(kv.c_str()));
     std::vector<char*> args;
-    for (auto& a : argv) args.push_back(a.data());
+    for (auto& a : argv)
+      args.push_back(a.data());
     args.push_back(nullptr);
     execv(args[0], args.data());
     _exit(127);
@@ -64,7 +66,9 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, std::vector<std::strin
   setpgid(pid_, pid_);
 }
 
-ChildProcess::~ChildProcess() { stop(); }
+ChildProcess::~ChildProcess() {
+  stop();
+}
 
 bool ChildProcess::running() {
   if (exit_code_) return false;
@@ -104,14 +108,19 @@ int ChildProcess::stop(std::chrono::milliseconds grace) {
   return exit_code_.value_or(-1);
 }
 
-std::string ChildProcess::stdout_text() const { return read_file(stdout_path_); }
-std::string ChildProcess::stderr_text() const { return read_file(stderr_path_); }
+std::string ChildProcess::stdout_text() const {
+  return read_file(stdout_path_);
+}
+std::string ChildProcess::stderr_text() const {
+  return read_file(stderr_path_);
+}
 
 bool ChildProcess::wait_for_output(const std::string& text, std::chrono::milliseconds timeout) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     if (stdout_text().find(text) != std::string::npos) return true;
-    if (!running() || std::chrono::steady_clock::now() >= until) return stdout_text().find(text) != std::string::npos;
+    if (!running() || std::chrono::steady_clock::now() >= until)
+      return stdout_text().find(text) != std::string::npos;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 }

@@ -52,7 +52,8 @@ struct RunResult {
   std::string out;
   std::string err;
 };
-RunResult run_program(std::vector<std::string> argv, std::chrono::milliseconds timeout = std::chrono::seconds(60),
+RunResult run_program(std::vector<std::string> argv,
+                      std::chrono::milliseconds timeout = std::chrono::seconds(60),
                       std::vector<std::string> extra_env = {});
 
 }  // namespace pmesh::testing

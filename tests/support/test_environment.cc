@@ -17,7 +17,9 @@ std::string bin_dir() {
   return std::string(PMESH_BINARY_DIR) + "/bin";
 }
 
-std::string program(const std::string& name) { return bin_dir() + "/" + name; }
+std::string program(const std::string& name) {
+  return bin_dir() + "/" + name;
+}
 
 ParticipantConfig test_participant_config(const std::string& robot) {
   ParticipantConfig config;
@@ -27,8 +29,8 @@ ParticipantConfig test_participant_config(const std::string& robot) {
 }
 
 std::string temp_dir(const std::string& tag) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("pmesh-" + tag + "-" + std::to_string(getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("pmesh-" + tag + "-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
