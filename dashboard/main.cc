@@ -54,7 +54,9 @@ int run_once(pmesh::ServiceContext& ctx, pmesh::dashboard::MeshAdapter& adapter,
   adapter.poll();
   pmesh::dashboard::TextScreen screen(options.height, options.width);
   dashboard.render(screen, pmesh::now_ns());
-  const std::string text = screen.text();
+  std::string text = screen.text();
+  if (!text.empty() && text.back() != '\n')
+    text += '\n';  // a shell prompt must not follow on the last row
   std::fwrite(text.data(), 1, text.size(), stdout);
   std::fflush(stdout);
   return 0;
