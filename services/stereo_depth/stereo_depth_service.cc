@@ -3,7 +3,9 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cstring>
 #include <stdexcept>
+#include <type_traits>
 
 #include "idl/runtime/clock.h"
 #include "idl/runtime/idl_fields.h"
@@ -26,14 +28,17 @@ void decode_stereo_frame(const pmesh_StereoFrame& f, cv::Mat& left, cv::Mat& rig
     throw std::invalid_argument("StereoFrame of " + std::to_string(f.width) + "x" +
                                 std::to_string(f.height) + " is implausibly large");
   }
+  // Read the encoding as the integer it is on the wire: loading an out-of-range value as the
+  // C enum would be undefined behaviour, and bad input must only ever be an error.
+  std::underlying_type_t<pmesh_PixelEncoding> encoding = 0;
+  std::memcpy(&encoding, &f.encoding, sizeof encoding);
   int channels = 0;
-  if (f.encoding == pmesh_MONO8) {
+  if (encoding == pmesh_MONO8) {
     channels = 1;
-  } else if (f.encoding == pmesh_BGR8) {
+  } else if (encoding == pmesh_BGR8) {
     channels = 3;
   } else {
-    throw std::invalid_argument("StereoFrame has unknown encoding " +
-                                std::to_string(static_cast<int>(f.encoding)));
+    throw std::invalid_argument("StereoFrame has unknown encoding " + std::to_string(encoding));
   }
   const uint64_t row = static_cast<uint64_t>(f.width) * channels;
   if (f.step < row) {

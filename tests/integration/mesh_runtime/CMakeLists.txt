@@ -10,7 +10,8 @@ add_executable(mesh_runtime_leak_check leak_check_main.cc)
 target_link_libraries(mesh_runtime_leak_check PRIVATE pmesh_runtime pmesh_json)
 set_target_properties(mesh_runtime_leak_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
 find_program(PMESH_VALGRIND valgrind)
-if(PMESH_VALGRIND)
+# valgrind cannot run sanitizer builds; those have ASan/UBSan instead.
+if(PMESH_VALGRIND AND NOT PMESH_SANITIZE)
   # A DDS domain of its own, from the same counter the test functions use.
   get_property(leak_domain GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN)
   math(EXPR next_domain "${leak_domain} + 1")
@@ -22,5 +23,5 @@ if(PMESH_VALGRIND)
   set_tests_properties(mesh_runtime_leak_check PROPERTIES LABELS "integration;valgrind" TIMEOUT 180
                        ENVIRONMENT "PMESH_TEST_DOMAIN=${leak_domain}")
 else()
-  message(WARNING "valgrind not found: the mesh runtime leak check is not registered")
+  message(STATUS "valgrind not found, or a sanitizer build: the mesh runtime leak check is not registered")
 endif()

@@ -19,7 +19,8 @@ pmesh_add_unit_test(pmesh_topic_tool_test
 # The JSON tests again under valgrind: decoding (also decoding that fails half-way) must free every
 # sequence it allocated. No DDS in them, so no suppressions.
 find_program(PMESH_VALGRIND valgrind)
-if(PMESH_VALGRIND)
+# valgrind cannot run sanitizer builds; those have ASan/UBSan instead.
+if(PMESH_VALGRIND AND NOT PMESH_SANITIZE)
   add_test(NAME idl_json_leak_check
            COMMAND ${PMESH_VALGRIND} --leak-check=full --errors-for-leak-kinds=definite,indirect,possible
                    --error-exitcode=1 --quiet $<TARGET_FILE:idl_json_test>)
