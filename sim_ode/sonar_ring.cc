@@ -4,16 +4,17 @@
 #include <cmath>
 #include <numbers>
 
+#include "services/sip_bridge/arcos/p3at.h"
+
 namespace pmesh::sim {
 
 std::array<SonarPose, 8> p3at_front_sonar_poses() {
   constexpr double kDeg = std::numbers::pi / 180.0;
-  constexpr double table[8][3] = {{147, 136, 90},   {193, 119, 50},  {227, 79, 30},
-                                  {245, 27, 10},    {245, -27, -10}, {227, -79, -30},
-                                  {193, -119, -50}, {147, -136, -90}};
   std::array<SonarPose, 8> poses;
-  for (int i = 0; i < 8; ++i)
-    poses[i] = {table[i][0] / 1000.0, table[i][1] / 1000.0, table[i][2] * kDeg};
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const auto& m = arcos::p3at::kFrontSonars[i];
+    poses[i] = {m.x_mm / 1000.0, m.y_mm / 1000.0, m.heading_deg * kDeg};
+  }
   return poses;
 }
 

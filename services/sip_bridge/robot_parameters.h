@@ -4,6 +4,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+
+#include "services/sip_bridge/arcos/p3at.h"
 
 namespace pmesh::sip_bridge {
 
@@ -14,7 +17,7 @@ struct SonarPose {
 };
 
 struct RobotParameters {
-  double dist_conv_factor = 0.465;  // SIP x/y units to mm
+  double dist_conv_factor = arcos::p3at::kDistConvFactor;  // SIP x/y units to mm
   // SIP heading units to rad: 2 pi / 4096 exactly (ARIA writes it rounded, 0.001534; the exact
   // value keeps a full turn a full turn and a half turn at pi).
   double angle_conv_factor = 2 * 3.14159265358979323846 / 4096;
@@ -23,7 +26,7 @@ struct RobotParameters {
   // Rotational speed from wheel speeds, rad/s per mm/s of (right - left) / 2; used only when the
   // SIP lacks the optional rotational velocity field.
   double diff_conv_factor = 0.0034;
-  double vel2_divisor_mm_s = 20.0;   // one VEL2 unit in mm/s
+  double vel2_divisor_mm_s = arcos::p3at::kVel2DivisorMmS;  // one VEL2 unit in mm/s
   double max_wheel_speed_mps = 0.7;  // the P3-AT's top speed; faster commands are clamped
   // Sonar: readings at or beyond max_range are "no echo" (the firmware reports about 5000 mm,
   // or more, when nothing echoed).
@@ -34,14 +37,12 @@ struct RobotParameters {
 
   static constexpr std::array<SonarPose, 8> default_p3at_sonars() {
     constexpr double kDeg = 3.14159265358979323846 / 180.0;
-    return {{{0.147, 0.136, 90 * kDeg},
-             {0.193, 0.119, 50 * kDeg},
-             {0.227, 0.079, 30 * kDeg},
-             {0.245, 0.027, 10 * kDeg},
-             {0.245, -0.027, -10 * kDeg},
-             {0.227, -0.079, -30 * kDeg},
-             {0.193, -0.119, -50 * kDeg},
-             {0.147, -0.136, -90 * kDeg}}};
+    std::array<SonarPose, 8> poses{};
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const auto& m = arcos::p3at::kFrontSonars[i];
+      poses[i] = {m.x_mm / 1000.0, m.y_mm / 1000.0, m.heading_deg * kDeg};
+    }
+    return poses;
   }
 };
 

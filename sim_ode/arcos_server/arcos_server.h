@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 
+#include "services/sip_bridge/arcos/p3at.h"
 #include "sim_ode/arcos_server/robot_port.h"
 
 namespace pmesh::sim {
@@ -31,8 +32,8 @@ struct ArcosServerConfig {
   std::string robot_subtype = "p3at";
   std::chrono::nanoseconds sip_period = std::chrono::milliseconds(100);
   std::chrono::nanoseconds watchdog = std::chrono::seconds(2);
-  double dist_conv_factor = 0.465;  // SIP x/y units per mm is 1/this (p3at)
-  double vel2_divisor = 20;         // mm/s per VEL2 unit (p3at)
+  double dist_conv_factor = arcos::p3at::kDistConvFactor;  // SIP x/y units per mm is 1/this
+  double vel2_divisor = arcos::p3at::kVel2DivisorMmS;      // mm/s per VEL2 unit
 };
 
 struct ArcosServerStats {

@@ -3,6 +3,7 @@
 // heading in 4096ths of a turn, velocities in mm/s, the sonars that fired.
 #pragma once
 
+#include "services/sip_bridge/arcos/p3at.h"
 #include "services/sip_bridge/arcos/packet.h"
 #include "services/sip_bridge/arcos/sip.h"
 #include "sim_ode/arcos_server/robot_port.h"
@@ -10,7 +11,7 @@
 namespace pmesh::sim::internal {
 
 struct SipUnits {
-  double dist_conv_factor = 0.465;
+  double dist_conv_factor = arcos::p3at::kDistConvFactor;
 };
 
 arcos::StandardSip build_sip(const RobotTelemetry& t, const SipUnits& units);
