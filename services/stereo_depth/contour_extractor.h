@@ -8,6 +8,8 @@
 
 #include <vector>
 
+#include "services/stereo_depth/edge_detector.h"
+
 namespace pmesh::stereo {
 
 struct ContourOptions {
@@ -28,16 +30,19 @@ class ContourExtractor {
  public:
   explicit ContourExtractor(ContourOptions options);
 
-  // `gray` is CV_8UC1. Fills `morphology` (the filtered image), `edges` (Canny, 0/255) and
-  // `pixels` (the contour pixels inside the margin, row by row).
+  // `gray` is CV_8UC1. Fills `morphology` (the filtered image), `edges` (Canny, 0/255: exactly
+  // cv::Canny's) and `pixels` (the contour pixels inside the margin, row by row). Not const:
+  // the edge detector's buffers and the derivatives are kept from one frame to the next.
   void extract(const cv::Mat& gray, cv::Mat& morphology, cv::Mat& edges,
-               std::vector<cv::Point>& pixels) const;
+               std::vector<cv::Point>& pixels);
 
   const ContourOptions& options() const { return options_; }
 
  private:
   ContourOptions options_;
   cv::Mat element_;
+  EdgeDetector detector_;
+  cv::Mat dx_, dy_;  // the Sobel derivatives of the morphology image, from the detector
 };
 
 }  // namespace pmesh::stereo

@@ -7,10 +7,14 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <filesystem>
+#include <vector>
 
+#include "services/stereo_depth/contour_extractor.h"
 #include "services/stereo_depth/disparity_accuracy.h"
+#include "services/stereo_depth/edge_detector.h"
 #include "services/stereo_depth/stereo_pipeline.h"
 #include "services/stereo_depth/synthetic_scene.h"
 
@@ -127,6 +131,44 @@ void BM_StereoSGBM(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StereoSGBM)->Unit(benchmark::kMillisecond);
+
+// The contours stage's edge detector alone, beside cv::Canny on the same image: the left image
+// after the pipeline's morphology (default ContourOptions), thresholds 40/120. Same edges.
+const cv::Mat& morphology_image() {
+  static const cv::Mat m = [] {
+    ContourExtractor extractor{ContourOptions{}};
+    cv::Mat morphology, edges;
+    std::vector<cv::Point> pixels;
+    extractor.extract(pair().left, morphology, edges, pixels);
+    return morphology;
+  }();
+  return m;
+}
+
+void BM_EdgeDetector(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const cv::Mat& image = morphology_image();
+  EdgeDetector detector(ContourOptions{}.canny_low, ContourOptions{}.canny_high);
+  cv::Mat edges, dx, dy;
+  for (auto _ : state) {
+    detector.detect(image, edges, dx, dy);
+    benchmark::DoNotOptimize(edges.data);
+  }
+  state.counters["edge_px"] = cv::countNonZero(edges);
+}
+BENCHMARK(BM_EdgeDetector)->Unit(benchmark::kMillisecond);
+
+void BM_CvCanny(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const cv::Mat& image = morphology_image();
+  cv::Mat edges;
+  for (auto _ : state) {
+    cv::Canny(image, edges, ContourOptions{}.canny_low, ContourOptions{}.canny_high);
+    benchmark::DoNotOptimize(edges.data);
+  }
+  state.counters["edge_px"] = cv::countNonZero(edges);
+}
+BENCHMARK(BM_CvCanny)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
