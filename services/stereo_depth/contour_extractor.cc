@@ -1,11 +1,11 @@
 #include "services/stereo_depth/contour_extractor.h"
 
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <cstdint>
+#include <bit>
 #include <cstdlib>
-#include <cstring>
 #include <stdexcept>
 
 namespace pmesh::stereo {
@@ -49,32 +49,40 @@ void ContourExtractor::extract(const cv::Mat& gray, cv::Mat& morphology, cv::Mat
   // The same edges as cv::Canny(morphology, edges, low, high), and its Sobel derivatives.
   detector_.detect(morphology, edges, dx_, dy_);
 
-  pixels.clear();
+  // The list, without a branch per pixel (they are mispredicted too often on real edges):
+  // edge bytes are 0/255, so their top bits say where the edge pixels of 16 are, and every edge
+  // pixel is written to the output, which only advances for the ones kept.
   const int m = std::max(options_.margin, 1);
   const double slope = options_.max_edge_slope;
   const int end = edges.cols - m;
+  pixels.clear();
+  if (edges.rows <= 2 * m || end <= m) return;
+  pixels.resize(static_cast<std::size_t>(
+      cv::countNonZero(edges(cv::Range(m, edges.rows - m), cv::Range(m, end)))));
+  cv::Point* out = pixels.data();
   for (int y = m; y < edges.rows - m; ++y) {
     const uchar* row = edges.ptr<uchar>(y);
     const short* gx = dx_.ptr<short>(y);
     const short* gy = dy_.ptr<short>(y);
+    // Inside the margin the detector's Sobel is the 3x3 one at this very pixel.
     auto take = [&](int x) {
-      if (!row[x]) return;
-      // Inside the margin the detector's Sobel is the 3x3 one at this very pixel.
-      if (slope > 0 && std::abs(gy[x]) > slope * std::abs(gx[x])) return;
-      pixels.emplace_back(x, y);
+      const bool keep = !(slope > 0 && std::abs(gy[x]) > slope * std::abs(gx[x]));
+      *out = cv::Point(x, y);
+      out += keep;
     };
     int x = m;
-    // Edge rows are mostly zero: skip them 8 bytes at a time.
-    for (; x + 8 <= end; x += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, row + x, sizeof word);
-      if (word == 0) continue;
-      for (int k = 0; k < 8; ++k)
-        take(x + k);
+#if CV_SIMD128
+    // 16 pixels at a time: one mask bit per edge pixel.
+    for (; x + 16 <= end; x += 16) {
+      for (unsigned bits = static_cast<unsigned>(cv::v_signmask(cv::v_load(row + x))); bits != 0;
+           bits &= bits - 1)
+        take(x + std::countr_zero(bits));
     }
+#endif
     for (; x < end; ++x)
-      take(x);
+      if (row[x]) take(x);
   }
+  pixels.resize(static_cast<std::size_t>(out - pixels.data()));
 }
 
 }  // namespace pmesh::stereo

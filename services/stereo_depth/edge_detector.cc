@@ -10,6 +10,13 @@
 #include <stdexcept>
 #include <utility>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// An AVX2 version of the suppression, compiled for AVX2 by a function attribute and called only
+// when the CPU has it (the rest of the binary stays baseline x86-64).
+#define PMESH_EDGE_AVX2 1
+#include <immintrin.h>
+#endif
+
 namespace pmesh::stereo {
 namespace {
 
@@ -23,8 +30,8 @@ static_assert(kTan22 == static_cast<int>(0.4142135623730950488 * (1 << kShift) +
 // Map values, as in cv::Canny: the hysteresis only ever walks over kCandidate pixels.
 constexpr uchar kCandidate = 0, kNotEdge = 1, kEdge = 2;
 
-// Padding of each magnitude row: one zero column is read on either side of the image, and the
-// vector loops read at most 8 more past the end of the last full group.
+// Padding of each magnitude row: one zero column is read on either side of the image (the
+// vector loops read no further: their loads cover columns j - 1 .. j + width of full groups).
 constexpr int kMagLeftPad = 8, kMagRightPad = 16;
 
 short clamp_threshold(double t) {
@@ -67,6 +74,70 @@ uchar classify(int j, int xs, int ys, const short* prev, const short* cur, const
   return m > high ? kEdge : kCandidate;
 }
 
+#if PMESH_EDGE_AVX2
+#define PMESH_AVX2_FN __attribute__((target("avx2"))) inline
+
+PMESH_AVX2_FN __m256i load(const short* p) {
+  return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+}
+PMESH_AVX2_FN __m256i gt(__m256i a, __m256i b) {
+  return _mm256_cmpgt_epi16(a, b);
+}
+
+// The suppression of one row, 16 pixels at a time: the same tests as the 8-wide loop in
+// EdgeDetector::suppress_row (see there for the why). Returns the first column not done.
+__attribute__((target("avx2"))) int suppress_row_avx2(int cols, short low, short high,
+                                                      const short* prev, const short* cur,
+                                                      const short* next, const short* dx,
+                                                      const short* dy, uchar* map_row,
+                                                      uchar**& top_ref) {
+  const __m256i vlow = _mm256_set1_epi16(low), vhigh = _mm256_set1_epi16(high);
+  const __m256i vtan22x2 = _mm256_set1_epi16(2 * kTan22), vzero = _mm256_setzero_si256();
+  const __m256i vone = _mm256_set1_epi16(kNotEdge), vtwo = _mm256_set1_epi16(kEdge);
+  const __m128i vtwo8 = _mm_set1_epi8(static_cast<char>(kEdge));
+  uchar** top = top_ref;
+  int j = 0;
+  for (; j + 16 <= cols; j += 16) {
+    const __m256i m = load(cur + j);
+    const __m256i above_low = gt(m, vlow);
+    const __m256i xs = load(dx + j), ys = load(dy + j);
+    const __m256i ax = _mm256_abs_epi16(xs), ay = _mm256_abs_epi16(ys);
+    const __m256i hi = _mm256_mulhi_epi16(ax, vtan22x2);
+    const __m256i rem_zero = _mm256_cmpeq_epi16(_mm256_mullo_epi16(ax, vtan22x2), vzero);
+    const __m256i not_horizontal = gt(_mm256_sub_epi16(ay, rem_zero), hi);
+    const __m256i vertical = gt(_mm256_sub_epi16(ay, _mm256_add_epi16(ax, ax)), hi);
+    const __m256i negative_slope = gt(vzero, _mm256_xor_si256(xs, ys));
+    // _mm256_andnot_si256(a, b) is ~a & b.
+    const __m256i along_row =
+        _mm256_andnot_si256(gt(load(cur + j + 1), m), gt(m, load(cur + j - 1)));
+    const __m256i along_col = _mm256_andnot_si256(gt(load(next + j), m), gt(m, load(prev + j)));
+    const __m256i diag_neg = _mm256_and_si256(gt(m, load(prev + j + 1)), gt(m, load(next + j - 1)));
+    const __m256i diag_pos = _mm256_and_si256(gt(m, load(prev + j - 1)), gt(m, load(next + j + 1)));
+    // blendv(a, b, mask) takes b where the mask is set (masks are whole 16-bit lanes).
+    const __m256i diagonal = _mm256_blendv_epi8(diag_pos, diag_neg, negative_slope);
+    const __m256i off_row = _mm256_blendv_epi8(diagonal, along_col, vertical);
+    const __m256i peak =
+        _mm256_and_si256(above_low, _mm256_blendv_epi8(along_row, off_row, not_horizontal));
+    const __m256i strong = _mm256_and_si256(peak, gt(m, vhigh));
+    const __m256i value =
+        _mm256_add_epi16(_mm256_add_epi16(vone, peak), _mm256_and_si256(strong, vtwo));
+    // packus works within 128-bit halves; the permutation puts the 16 bytes in order.
+    const __m128i bytes =
+        _mm256_castsi256_si128(_mm256_permute4x64_epi64(_mm256_packus_epi16(value, value), 0xd8));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(map_row + j), bytes);
+    const unsigned bits = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, vtwo8)));
+    if (bits != 0) {
+      for (int k = 0; k < 16; ++k) {
+        *top = map_row + j + k;
+        top += (bits >> k) & 1u;
+      }
+    }
+  }
+  top_ref = top;
+  return j;
+}
+#endif
+
 }  // namespace
 
 EdgeDetector::EdgeDetector(double low, double high) {
@@ -80,6 +151,10 @@ EdgeDetector::EdgeDetector(double low, double high) {
   high_threshold_ = high;
   low_ = clamp_threshold(low);
   high_ = clamp_threshold(high);
+#if PMESH_EDGE_AVX2
+  __builtin_cpu_init();
+  avx2_ = __builtin_cpu_supports("avx2") != 0;
+#endif
 }
 
 void EdgeDetector::detect(const cv::Mat& gray, cv::Mat& edges, cv::Mat& dx, cv::Mat& dy) {
@@ -96,8 +171,8 @@ void EdgeDetector::detect(const cv::Mat& gray, cv::Mat& edges, cv::Mat& dx, cv::
     map_.assign(static_cast<std::size_t>((rows + 2) * map_step_), kNotEdge);
     magnitude_.assign(static_cast<std::size_t>(4 * mag_step), 0);
     // Every pixel is pushed at most once (it is marked kEdge when pushed), so this never grows;
-    // 8 spare slots for the branch-free pushes, which write one past the top.
-    stack_.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) + 8);
+    // 16 spare slots for the branch-free pushes, which write past the top.
+    stack_.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) + 16);
   }
   // The first and last map rows stay kNotEdge, so that the hysteresis stops at the border.
   std::memset(map_.data(), kNotEdge, static_cast<std::size_t>(map_step_));
@@ -130,6 +205,9 @@ void EdgeDetector::suppress_row(const short* prev, const short* cur, const short
                                 const short* dx, const short* dy, uchar* map_row) {
   std::memset(map_row - 1, kNotEdge, static_cast<std::size_t>(cols_ + 2));
   int j = 0;
+#if PMESH_EDGE_AVX2
+  if (avx2_) j = suppress_row_avx2(cols_, low_, high_, prev, cur, next, dx, dy, map_row, top_);
+#endif
 #if CV_SIMD128
   using cv::v_int16x8;
   const v_int16x8 vlow = cv::v_setall_s16(low_), vhigh = cv::v_setall_s16(high_);

@@ -1,9 +1,10 @@
 // EdgeDetector: Canny's edge detector with a 3x3 Sobel and the L1 gradient magnitude, giving
 // exactly the edges of cv::Canny(gray, edges, low, high, 3, false) on every pixel (borders
-// included), about three times faster on one core: the magnitude, the threshold tests and the
-// non-maximum suppression run eight pixels at a time, hysteresis uses one preallocated stack,
-// and every buffer is kept from one frame to the next. It also hands out the Sobel derivatives
-// (BORDER_REPLICATE, as Canny computes them), so callers need not compute them again.
+// included), three to four times faster on one core: the magnitude, the threshold tests and the
+// non-maximum suppression run 8 pixels at a time (16 where the CPU has AVX2), hysteresis uses
+// one preallocated stack, and every buffer is kept from one frame to the next. It also hands out
+// the Sobel derivatives (BORDER_REPLICATE, as Canny computes them), so callers need not compute
+// them again.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -37,6 +38,7 @@ class EdgeDetector {
   // The floored thresholds, clamped to [0, 32767]: magnitudes are at most 2040, and a pixel
   // with magnitude 0 never survives the suppression, so the clamp changes no result.
   short low_, high_;
+  bool avx2_ = false;  // the CPU has AVX2: the suppression runs 16 pixels at a time
 
   int rows_ = 0, cols_ = 0;
   std::ptrdiff_t map_step_ = 0;

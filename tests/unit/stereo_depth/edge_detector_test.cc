@@ -97,11 +97,13 @@ TEST(EdgeDetector, SameAsCvCannyOnAloe) {
 }
 
 TEST(EdgeDetector, SameAsCvCannyOnNoiseOfOddSizes) {
-  // One detector across all sizes: its buffers must follow the size.
+  // One detector across all sizes: its buffers must follow the size. Widths that are not
+  // multiples of 16 or 8 run the 16-, 8- and 1-pixel loops of the suppression (e.g. 30 = 16 +
+  // 8 + 6), and the 1-pixel rules must give the same edges as the vector ones.
   EdgeDetector detector(40, 120);
-  for (const cv::Size size :
-       {cv::Size(37, 23), cv::Size(641, 479), cv::Size(1, 1), cv::Size(2, 3), cv::Size(9, 1),
-        cv::Size(1, 9), cv::Size(8, 8), cv::Size(17, 16), cv::Size(640, 480)}) {
+  for (const cv::Size size : {cv::Size(37, 23), cv::Size(641, 479), cv::Size(1, 1), cv::Size(2, 3),
+                              cv::Size(9, 1), cv::Size(1, 9), cv::Size(8, 8), cv::Size(17, 16),
+                              cv::Size(30, 20), cv::Size(25, 40), cv::Size(640, 480)}) {
     const cv::Mat raw = noise(size, static_cast<std::uint64_t>(size.area()));
     cv::Mat smooth;  // long, thin ridges: the hysteresis has chains to follow
     cv::GaussianBlur(raw, smooth, cv::Size(5, 5), 1.2, 1.2, cv::BORDER_REFLECT);
