@@ -10,7 +10,9 @@ add_library(pmesh_stereo STATIC
   contour_extractor.cc
   debug_images.cc
   disparity_accuracy.cc
+  edge_detector.cc
   front_distance_estimator.cc
+  internal/correlate.cc
   internal/window_norms.cc
   rectifier.cc
   stereo_calibration.cc
@@ -23,6 +25,14 @@ target_link_libraries(pmesh_stereo PUBLIC ${OpenCV_LIBS})
 # The matcher's inner loop wants full optimisation even in other build types; portable flags only.
 # -fno-math-errno lets sqrt vectorise; it changes nothing else (the library never reads errno).
 target_compile_options(pmesh_stereo PRIVATE -O3 -fno-math-errno)
+# On x86-64 the correlation kernel also exists for AVX2, in a file compiled for AVX2 alone and
+# called only when the CPU reports it (internal/correlate.cc), so the binaries still run on any
+# x86-64.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(pmesh_stereo PRIVATE internal/correlate_avx2.cc)
+  set_source_files_properties(internal/correlate_avx2.cc PROPERTIES COMPILE_OPTIONS -mavx2)
+  target_compile_definitions(pmesh_stereo PRIVATE PMESH_STEREO_X86_KERNELS=1)
+endif()
 
 add_executable(stereo-calibrate stereo_calibrate_main.cc)
 target_link_libraries(stereo-calibrate PRIVATE pmesh_stereo CLI11::CLI11)

@@ -12,7 +12,7 @@
 namespace pmesh::stereo {
 namespace {
 
-constexpr int kPad = 64;  // extra zero words right of each pair row (see correlate_pairs)
+constexpr int kPad = 64;  // extra zero words right of each pair row (see internal/correlate.h)
 
 int round_up8(int k) {
   return (k + 7) & ~7;
@@ -58,52 +58,39 @@ struct WindowMatcher::Level {
       internal::make_pair_row(image.ptr<uint8_t>(y), width, pairs.ptr<int32_t>(y));
     internal::window_inverse_norms(image, n, zero_mean, min_norm2(), inv_norm, int_scratch,
                                    float_scratch, zero_mean ? &sums : nullptr);
+    CV_Assert(inv_norm.isContinuous() && (!zero_mean || sums.isContinuous()));
   }
 
-  // Copies the window around (x, y) into w as pair words (rows of pairs_per_row words, the odd
-  // last column's high lane zeroed) and its intensity sum into `sum`; returns the window's
-  // inverse norm, 0 for a flat window (then w is left alone).
-  float extract(int x, int y, int32_t* w, int& sum) const {
-    const float inv = inv_norm.ptr<float>(y)[x];
-    if (inv == 0) return 0;
-    sum = zero_mean ? sums.ptr<int>(y)[x] : 0;
-    const int np = pairs_per_row;
-    for (int r = 0; r < n; ++r) {
-      const int32_t* p = pairs.ptr<int32_t>(y - h + r) + x - h;
-      int32_t* wr = w + r * np;
-      for (int i = 0; i < np; ++i)
-        wr[i] = p[2 * i];
-      if (n % 2 == 1) wr[np - 1] &= 0xffff;
-    }
-    return inv;
+  // Points `run` at the window around (x, y) (read in place, see internal/correlate.h); false
+  // for a flat window.
+  bool window_at(int x, int y, internal::CandidateRun& run) const {
+    run.window_inv_norm = inv_norm.ptr<float>(y)[x];
+    if (run.window_inv_norm == 0) return false;
+    run.window_sum = zero_mean ? sums.ptr<int32_t>(y)[x] : 0;
+    run.window = pairs.ptr<int32_t>(y - h) + (x - h);
+    run.window_stride = stride();
+    run.rows = n;
+    run.pairs = pairs_per_row;
+    return true;
   }
 
-  // scores[k] = cosine of w (intensity sum sum1, inverse norm inv1) with the window at
-  // (j0 + k, y), k < count. The zero-mean dot product is sum(a b) - sum(a) sum(b) / n^2, formed
-  // exactly in integers (n^2 sum(a b) - sum(a) sum(b)) before the one rounding to float.
-  void scores(const int32_t* w, int sum1, float inv1, int y, int j0, int count, int32_t* dots,
-              float* out) const {
-    internal::correlate_pairs(w, n, pairs_per_row, pairs.ptr<int32_t>(y - h) + (j0 - h), stride(),
-                              count, dots);
-    const float* in = inv_norm.ptr<float>(y) + j0;
-    if (!zero_mean) {
-      for (int k = 0; k < count; ++k)
-        out[k] = static_cast<float>(dots[k]) * inv1 * in[k];
-      return;
-    }
-    const int* sb = sums.ptr<int>(y) + j0;
-    const int nn = n * n;
-    const float scale = inv1 / static_cast<float>(nn);
-    if (n <= 13) {
-      // n^4 255^2 < 2^31: 32-bit integers are exact (and vectorise).
-      for (int k = 0; k < count; ++k)
-        out[k] = static_cast<float>(nn * dots[k] - sum1 * sb[k]) * scale * in[k];
-    } else {
-      for (int k = 0; k < count; ++k)
-        out[k] = static_cast<float>(static_cast<int64_t>(nn) * dots[k] -
-                                    static_cast<int64_t>(sum1) * sb[k]) *
-                 scale * in[k];
-    }
+  // Asks the memory system for the window data of (x, y) ahead of its use: the matcher's only
+  // accesses that no hardware prefetcher can guess.
+  void prefetch(int x, int y) const {
+    if (x < 0 || y < 0 || x >= width || y >= height) return;
+    __builtin_prefetch(inv_norm.ptr<float>(y) + x);
+    if (zero_mean) __builtin_prefetch(sums.ptr<int32_t>(y) + x);
+  }
+
+  // Points `run`'s candidates at the windows at (j0 + k, y), k < count. The kernels read up to 7
+  // norms and sums past the last candidate: inside the matrix still, because a candidate row
+  // has at least h rows below it and the matrices are continuous.
+  void candidates_at(int y, int j0, int count, internal::CandidateRun& run) const {
+    run.base = pairs.ptr<int32_t>(y - h) + (j0 - h);
+    run.stride = stride();
+    run.inv_norms = inv_norm.ptr<float>(y) + j0;
+    run.sums = zero_mean ? sums.ptr<int32_t>(y) + j0 : nullptr;
+    run.count = count;
   }
 };
 
@@ -127,7 +114,8 @@ struct WindowMatcher::CoarseCache {
   }
 };
 
-WindowMatcher::WindowMatcher(MatcherOptions options) : options_(options), levels_(4), caches_(2) {
+WindowMatcher::WindowMatcher(MatcherOptions options)
+    : options_(options), kernel_(internal::chosen_correlate_kernel()), levels_(4), caches_(2) {
   if (options_.window < 3 || options_.window % 2 == 0) {
     throw std::invalid_argument("matching window must be odd and at least 3");
   }
@@ -141,7 +129,6 @@ WindowMatcher::WindowMatcher(MatcherOptions options) : options_(options), levels
     throw std::invalid_argument("coarse candidates must be between 1 and 16");
   }
   if (options_.fine_radius < 1) throw std::invalid_argument("fine radius must be at least 1");
-  window_.resize(static_cast<std::size_t>(options_.window) * (options_.window + 1) / 2);
   scores_.resize(static_cast<std::size_t>(round_up8(options_.max_disparity + 1) + 16));
   dots_.resize(scores_.size());
 }
@@ -169,8 +156,6 @@ void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
     levels_[3].prepare(half_right, nc, options_.zero_mean);
     for (auto& cache : caches_)
       cache.resize(half_left.cols, half_left.rows, options_.coarse_candidates);
-    window_.resize(
-        std::max<std::size_t>(window_.size(), static_cast<std::size_t>(nc) * (nc + 1) / 2));
   }
 }
 
@@ -194,9 +179,8 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   }
   cache.stamp[idx] = frame_;
   cache.count[idx] = 0;
-  int sum1 = 0;
-  const float inv1 = source.extract(xc, yc, window_.data(), sum1);
-  if (inv1 == 0) return;
+  internal::CandidateRun run;
+  if (!source.window_at(xc, yc, run)) return;
   const int dlo = options_.min_disparity / 2;
   const int dhi = (options_.max_disparity + 1) / 2;
   int jlo = forward ? xc - dhi : xc + dlo;
@@ -205,15 +189,12 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   jhi = std::min(jhi, target.width - 1 - h);
   if (jhi < jlo) return;
   const int k_count = jhi - jlo + 1;
+  target.candidates_at(yc, jlo, k_count, run);
   float* s = scores_.data();
-  target.scores(window_.data(), sum1, inv1, yc, jlo, k_count, dots_.data(), s);
   const int slots = cache.slots;
   if (slots == 1) {
     // The global maximum is the best local maximum: a plain argmax.
-    int best_k = 0;
-    for (int k = 1; k < k_count; ++k)
-      best_k = s[k] > s[best_k] ? k : best_k;
-    const int j = jlo + best_k;
+    const int j = jlo + kernel_.best(run, dots_.data(), s).k;
     out[0] = forward ? xc - j : j - xc;
     count = 1;
     cache.candidates[idx] = static_cast<int16_t>(out[0]);
@@ -221,6 +202,7 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
     return;
   }
   // The best local maxima of the coarse scores.
+  kernel_.score(run, dots_.data(), s);
   float best[16];
   int n = 0;
   for (int k = 0; k < k_count; ++k) {
@@ -257,10 +239,8 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
   if (coarse_source != nullptr) {
     coarse_candidates(*coarse_source, *coarse_target, *cache, x, y, forward, coarse, coarse_count);
   }
-  // The window is extracted after the coarse search, which uses the same scratch buffer.
-  int sum1 = 0;
-  const float inv1 = source.extract(x, y, window_.data(), sum1);
-  if (inv1 == 0) return false;
+  internal::CandidateRun run;
+  if (!source.window_at(x, y, run)) return false;
   const int dmin = options_.min_disparity;
   const int dmax = options_.max_disparity;
   float* s = scores_.data();
@@ -274,18 +254,15 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
     jlo = std::max(jlo, h);
     jhi = std::min(jhi, target.width - 1 - h);
     if (jhi < jlo) return;
-    const int k_count = jhi - jlo + 1;
-    target.scores(window_.data(), sum1, inv1, y, jlo, k_count, dots_.data(), s);
-    for (int k = 0; k < k_count; ++k) {
-      if (s[k] > best) {
-        best = s[k];
-        best_j = jlo + k;
-        have_neighbours = k > 0 && k < k_count - 1;
-        if (have_neighbours) {
-          before = s[k - 1];
-          after = s[k + 1];
-        }
-      }
+    target.candidates_at(y, jlo, jhi - jlo + 1, run);
+    const internal::BestCandidate c = kernel_.best(run, dots_.data(), s);
+    // A later run replaces the best only when strictly better, as one scan over both would.
+    if (c.score > best) {
+      best = c.score;
+      best_j = jlo + c.k;
+      before = c.before;
+      after = c.after;
+      have_neighbours = c.before > -2 && c.after > -2;
     }
   };
 
@@ -307,6 +284,17 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
   }
   disparity = forward ? static_cast<float>(x) - j : j - static_cast<float>(x);
   return true;
+}
+
+void WindowMatcher::prefetch_pixel(cv::Point p) const {
+  levels_[0].prefetch(p.x, p.y);
+  if (!options_.coarse_to_fine) return;
+  const CoarseCache& cache = caches_[0];
+  const int xc = p.x / 2, yc = p.y / 2;
+  if (xc < cache.width && yc < cache.height && xc >= 0 && yc >= 0) {
+    __builtin_prefetch(&cache.stamp[static_cast<std::size_t>(yc) * cache.width + xc]);
+    levels_[2].prefetch(xc, yc);
+  }
 }
 
 WindowMatcher::Outcome WindowMatcher::match_pixel(cv::Point p, Match& out) {
@@ -341,7 +329,11 @@ void WindowMatcher::match(const std::vector<cv::Point>& pixels, std::vector<Matc
   if (levels_[0].pairs.empty()) throw std::logic_error("WindowMatcher::match before set_images");
   out.clear();
   MatchStats local;
-  for (const cv::Point& p : pixels) {
+  // A few pixels ahead is about the memory latency of the work for one pixel.
+  constexpr std::size_t kLookahead = 4;
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    if (i + kLookahead < pixels.size()) prefetch_pixel(pixels[i + kLookahead]);
+    const cv::Point& p = pixels[i];
     Match m;
     const Outcome o = match_pixel(p, m);
     if (o == Outcome::kOutside) continue;

@@ -13,7 +13,8 @@
 //                   around its best few disparities at full resolution.
 // Speed: window norms and sums come from one pass of running sums per frame; the inner loop is an
 // exact 16-bit integer multiply-add over contiguous candidate positions of one image row, two
-// window columns per instruction, with no allocation per pixel.
+// window columns per instruction, in the widest vectors the CPU has (internal/correlate.h), with
+// no copy or allocation per pixel.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -22,6 +23,8 @@
 #include <cstdint>
 #include <optional>
 #include <vector>
+
+#include "services/stereo_depth/internal/correlate.h"
 
 namespace pmesh::stereo {
 
@@ -77,12 +80,16 @@ class WindowMatcher {
 
   const MatcherOptions& options() const { return options_; }
 
+  // The correlation kernel in use ("baseline" or "avx2").
+  std::string_view kernel() const { return kernel_.name; }
+
  private:
   struct Level;
   struct CoarseCache;
   enum class Outcome { kMatched, kFlat, kBelowThreshold, kLrRejected, kOutside };
 
   Outcome match_pixel(cv::Point p, Match& out);
+  void prefetch_pixel(cv::Point p) const;
   // Best disparity of the window at (x, y) of `source`, searched in `target` (forward: right
   // candidates at x - d; reverse: left candidates at x + d). Returns false for a flat window.
   bool search(const Level& source, const Level& target, const Level* coarse_source,
@@ -92,9 +99,9 @@ class WindowMatcher {
                          bool forward, const int*& candidates, int& count);
 
   MatcherOptions options_;
+  const internal::CorrelateKernel& kernel_;
   std::vector<Level> levels_;        // [0] left, [1] right, [2] coarse left, [3] coarse right
   std::vector<CoarseCache> caches_;  // forward, reverse
-  std::vector<int32_t> window_;      // scratch: one window, as 16-bit pairs
   std::vector<float> scores_;        // scratch: one row of candidate scores
   std::vector<int32_t> dots_;        // scratch: one row of integer dot products
   uint32_t frame_ = 0;

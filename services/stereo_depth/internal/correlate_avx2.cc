@@ -1,0 +1,104 @@
+// The correlation kernel with 256-bit AVX2 vectors: eight candidate positions per multiply-add.
+// This file is compiled with -mavx2 and everything it defines for itself has internal linkage or
+// an AVX2-only name, so that no function compiled for AVX2 can be shared with code that runs on
+// older CPUs.
+#include <immintrin.h>
+
+#include "services/stereo_depth/internal/correlate.h"
+
+namespace pmesh::stereo::internal {
+namespace {
+#include "services/stereo_depth/internal/kernel_common.inc"
+#include "services/stereo_depth/internal/window_norm_rows.inc"
+
+// `Blocks` accumulators of eight positions each, starting at position kb. `Pairs` > 0 fixes the
+// window width at compile time (the common windows, fully unrolled); 0 reads it from the run.
+template <int Blocks, int Pairs>
+inline void correlate_block(const CandidateRun& run, int kb, int32_t* dots) {
+  const int pairs = Pairs > 0 ? Pairs : run.pairs;
+  __m256i a[Blocks];
+  for (int b = 0; b < Blocks; ++b)
+    a[b] = _mm256_setzero_si256();
+  for (int r = 0; r < run.rows; ++r) {
+    const int32_t* row = run.base + static_cast<std::size_t>(r) * run.stride + kb;
+    for (int i = 0; i < pairs; ++i) {
+      const __m256i v = _mm256_set1_epi32(window_pair(run, r, i));
+      const int32_t* p = row + 2 * i;
+      for (int b = 0; b < Blocks; ++b) {
+        const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 8 * b));
+        a[b] = _mm256_add_epi32(a[b], _mm256_madd_epi16(v, c));
+      }
+    }
+  }
+  for (int b = 0; b < Blocks; ++b)
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dots + kb + 8 * b), a[b]);
+}
+
+template <int Pairs>
+void correlate_run(const CandidateRun& run, int32_t* dots) {
+  int kb = 0;
+  // Four independent sums of eight hide the latency of the additions.
+  for (; kb + 32 <= run.count; kb += 32)
+    correlate_block<4, Pairs>(run, kb, dots);
+  for (; kb + 16 <= run.count; kb += 16)
+    correlate_block<2, Pairs>(run, kb, dots);
+  for (; kb < run.count; kb += 8)
+    correlate_block<1, Pairs>(run, kb, dots);
+}
+
+inline int first_argmax(float* s, int count) {
+  // Whole vectors, the lanes past `count` of the last one replaced by -inf; the vector maximum;
+  // then the first lane equal to it.
+  const int blocks = (count + 7) / 8;
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256 past_end = _mm256_castsi256_ps(
+      _mm256_cmpgt_epi32(lane, _mm256_set1_epi32(count - 8 * (blocks - 1) - 1)));
+  float* last = s + 8 * (blocks - 1);
+  _mm256_storeu_ps(
+      last, _mm256_blendv_ps(_mm256_loadu_ps(last), _mm256_set1_ps(-__builtin_inff()), past_end));
+  __m256 m = _mm256_loadu_ps(s);
+  for (int b = 1; b < blocks; ++b)
+    m = _mm256_max_ps(m, _mm256_loadu_ps(s + 8 * b));
+  __m128 h = _mm_max_ps(_mm256_castps256_ps128(m), _mm256_extractf128_ps(m, 1));
+  h = _mm_max_ps(h, _mm_movehl_ps(h, h));
+  h = _mm_max_ss(h, _mm_shuffle_ps(h, h, 1));
+  const __m256 best = _mm256_set1_ps(_mm_cvtss_f32(h));
+  for (int b = 0;; ++b) {
+    const int eq = _mm256_movemask_ps(_mm256_cmp_ps(_mm256_loadu_ps(s + 8 * b), best, _CMP_EQ_OQ));
+    if (eq != 0) return 8 * b + __builtin_ctz(static_cast<unsigned>(eq));
+  }
+}
+
+}  // namespace
+
+void correlate_avx2(const CandidateRun& run, int32_t* dots) {
+  switch (run.pairs) {
+    case 3:  // 5 x 5, the coarse window
+      return correlate_run<3>(run, dots);
+    case 5:  // 9 x 9, the default window
+      return correlate_run<5>(run, dots);
+    default:
+      return correlate_run<0>(run, dots);
+  }
+}
+
+void score_avx2(const CandidateRun& run, int32_t* dots, float* scores) {
+  correlate_avx2(run, dots);
+  cosines_from_dots(run, dots, scores);
+}
+
+BestCandidate best_avx2(const CandidateRun& run, int32_t* dots, float* scores) {
+  score_avx2(run, dots, scores);
+  return best_from_scores(run.count, scores);
+}
+
+}  // namespace pmesh::stereo::internal
+
+namespace pmesh::stereo::internal {
+
+void norms_avx2(const NormRequest& q) {
+  window_norm_rows(q.gray, q.gray_step, q.width, q.height, q.window, q.zero_mean, q.min_norm2,
+                   q.inv_norm, q.inv_step, q.sums, q.sums_step, q.scratch, q.energy);
+}
+
+}  // namespace pmesh::stereo::internal

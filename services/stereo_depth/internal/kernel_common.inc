@@ -1,0 +1,55 @@
+// The parts of a correlation kernel that are plain C++: included inside an anonymous namespace by
+// each kernel's file, so that every instruction set gets its own (vectorised) copy and no copy is
+// shared between them. `CORRELATE` must name that file's correlate function.
+
+// The window's pair word i of row r; the last pair's high lane is the pixel right of the window.
+inline int32_t window_pair(const pmesh::stereo::internal::CandidateRun& run, int r, int i) {
+  const int32_t w = run.window[static_cast<std::size_t>(r) * run.window_stride + 2 * i];
+  return i == run.pairs - 1 ? (w & 0xffff) : w;
+}
+
+// The cosines of a candidate run from its exact integer dot products: one rounding to float, then
+// two multiplications in a fixed order, so every kernel gives the same bits.
+//
+// All round_up(count, 8) values are formed (those past `count` are garbage, never used): loops of
+// whole vectors, with no scalar tail for the short runs of the fine search. The candidate arrays
+// are readable that far (see CandidateRun).
+inline void cosines_from_dots(const pmesh::stereo::internal::CandidateRun& run,
+                              const int32_t* dots, float* out) {
+  const float* in = run.inv_norms;
+  const int count = (run.count + 7) & ~7;
+  if (run.sums == nullptr) {
+    const float inv1 = run.window_inv_norm;
+    for (int k = 0; k < count; ++k)
+      out[k] = static_cast<float>(dots[k]) * inv1 * in[k];
+    return;
+  }
+  const int32_t* sb = run.sums;
+  const int nn = run.rows * run.rows;
+  const int sum1 = run.window_sum;
+  const float scale = run.window_inv_norm / static_cast<float>(nn);
+  if (run.rows <= 13) {
+    // n^4 255^2 < 2^31: 32-bit integers are exact (and vectorise).
+    for (int k = 0; k < count; ++k)
+      out[k] = static_cast<float>(nn * dots[k] - sum1 * sb[k]) * scale * in[k];
+  } else {
+    for (int k = 0; k < count; ++k)
+      out[k] = static_cast<float>(static_cast<int64_t>(nn) * dots[k] -
+                                  static_cast<int64_t>(sum1) * sb[k]) *
+               scale * in[k];
+  }
+}
+
+// Each kernel's file defines first_argmax(s, count): the first position of the largest of
+// `count` >= 1 finite scores, where s[count .. count + 15] may be overwritten (the same answer as
+// the obvious loop with a strict `>`, without its serial compare-and-branch chain).
+inline int first_argmax(float* s, int count);
+
+inline pmesh::stereo::internal::BestCandidate best_from_scores(int count, float* s) {
+  pmesh::stereo::internal::BestCandidate b;
+  b.k = first_argmax(s, count);
+  b.score = s[b.k];
+  if (b.k > 0) b.before = s[b.k - 1];
+  if (b.k + 1 < count) b.after = s[b.k + 1];
+  return b;
+}

@@ -1,0 +1,91 @@
+// The body of internal::window_inverse_norms on plain pointers: included inside an anonymous
+// namespace by window_norms.cc (the baseline) and by correlate_avx2.cc, so that each instruction
+// set gets its own vectorised copy and none is shared. See window_norms.h for what it computes.
+//
+// `scratch` holds 4 * w ints and `energy` w floats; `sums` may be null.
+inline void window_norm_rows(const uint8_t* gray, std::size_t gray_step, int w, int h, int n,
+                             bool zero_mean, float min_norm2, float* inv_norm,
+                             std::size_t inv_step, int32_t* sums, std::size_t sums_step,
+                             int32_t* scratch, float* energy) {
+  const int half = n / 2;
+  int32_t* col = scratch;          // sum of I over the window's rows, per column
+  int32_t* col_sq = col + w;       // sum of I^2
+  int32_t* row_sum = col_sq + w;   // window sums of I along the current row
+  int32_t* row_sq = row_sum + w;   // window sums of I^2
+  for (int x = 0; x < w; ++x)
+    col[x] = col_sq[x] = 0;
+  for (int r = 0; r < n; ++r) {
+    const uint8_t* g = gray + static_cast<std::size_t>(r) * gray_step;
+    for (int x = 0; x < w; ++x) {
+      col[x] += g[x];
+      col_sq[x] += g[x] * g[x];
+    }
+  }
+  const float inv_nn = 1.0f / static_cast<float>(n * n);
+  const int nn = n * n;
+  // n^4 255^2 < 2^31 up to n = 13: the zero-mean energy n^2 sum(I^2) - sum(I)^2 is then an exact
+  // 32-bit integer and the loop vectorises; larger windows take 64 bits.
+  const bool exact32 = n <= 13;
+  for (int y = 0; y < h; ++y) {
+    float* out = inv_norm + static_cast<std::size_t>(y) * inv_step;
+    int32_t* sum_out = sums != nullptr ? sums + static_cast<std::size_t>(y) * sums_step : nullptr;
+    if (y < half || y >= h - half) {
+      for (int x = 0; x < w; ++x)
+        out[x] = 0;
+      if (sum_out != nullptr) {
+        for (int x = 0; x < w; ++x)
+          sum_out[x] = 0;
+      }
+      continue;
+    }
+    if (y > half) {
+      const uint8_t* in = gray + static_cast<std::size_t>(y + half) * gray_step;
+      const uint8_t* gone = gray + static_cast<std::size_t>(y - half - 1) * gray_step;
+      for (int x = 0; x < w; ++x) {
+        col[x] += in[x] - gone[x];
+        col_sq[x] += in[x] * in[x] - gone[x] * gone[x];
+      }
+    }
+    // The sliding sums alone (a short dependency chain), then the energy and its inverse square
+    // root in separate loops the compiler vectorises.
+    int32_t* s_out = sum_out != nullptr ? sum_out : row_sum;
+    int s = 0, ss = 0;
+    for (int c = 0; c < n; ++c) {
+      s += col[c];
+      ss += col_sq[c];
+    }
+    for (int x = half;; ++x) {
+      s_out[x] = s;
+      row_sq[x] = ss;
+      if (x + half + 1 >= w) break;
+      s += col[x + half + 1] - col[x - half];
+      ss += col_sq[x + half + 1] - col_sq[x - half];
+    }
+    if (sum_out != nullptr) {
+      for (int x = 0; x < half; ++x)
+        sum_out[x] = sum_out[w - 1 - x] = 0;
+    }
+    if (!zero_mean) {
+      for (int x = half; x < w - half; ++x)
+        energy[x] = static_cast<float>(row_sq[x]);
+    } else if (exact32) {
+      for (int x = half; x < w - half; ++x)
+        energy[x] = static_cast<float>(nn * row_sq[x] - s_out[x] * s_out[x]) * inv_nn;
+    } else {
+      for (int x = half; x < w - half; ++x)
+        energy[x] = static_cast<float>(static_cast<int64_t>(nn) * row_sq[x] -
+                                       static_cast<int64_t>(s_out[x]) * s_out[x]) *
+                    inv_nn;
+    }
+    for (int x = 0; x < half; ++x)
+      out[x] = out[w - 1 - x] = 0;
+    // Correctly rounded sqrt and division: the same bits for every instruction set.
+    // (A multiplication by 0 or 1 rather than a choice: the loop stays branch-free and
+    // vectorises.)
+    for (int x = half; x < w - half; ++x) {
+      const float v = energy[x];
+      const float keep = v >= min_norm2 ? 1.0f : 0.0f;
+      out[x] = keep / __builtin_sqrtf(v > min_norm2 ? v : min_norm2);
+    }
+  }
+}
