@@ -12,6 +12,7 @@ add_library(pmesh_stereo STATIC
   disparity_accuracy.cc
   edge_detector.cc
   front_distance_estimator.cc
+  internal/bilinear_remap.cc
   internal/correlate.cc
   internal/window_norms.cc
   rectifier.cc
@@ -25,12 +26,13 @@ target_link_libraries(pmesh_stereo PUBLIC ${OpenCV_LIBS})
 # The matcher's inner loop wants full optimisation even in other build types; portable flags only.
 # -fno-math-errno lets sqrt vectorise; it changes nothing else (the library never reads errno).
 target_compile_options(pmesh_stereo PRIVATE -O3 -fno-math-errno)
-# On x86-64 the correlation kernel also exists for AVX2, in a file compiled for AVX2 alone and
-# called only when the CPU reports it (internal/correlate.cc), so the binaries still run on any
-# x86-64.
+# On x86-64 the matcher's kernels and the remap also exist for AVX2, in files compiled for AVX2
+# alone and called only when the CPU reports it (internal/correlate.cc, bilinear_remap.cc), so the
+# binaries still run on any x86-64.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(pmesh_stereo PRIVATE internal/correlate_avx2.cc)
-  set_source_files_properties(internal/correlate_avx2.cc PROPERTIES COMPILE_OPTIONS -mavx2)
+  target_sources(pmesh_stereo PRIVATE internal/correlate_avx2.cc internal/bilinear_remap_avx2.cc)
+  set_source_files_properties(internal/correlate_avx2.cc internal/bilinear_remap_avx2.cc
+    PROPERTIES COMPILE_OPTIONS -mavx2)
   target_compile_definitions(pmesh_stereo PRIVATE PMESH_STEREO_X86_KERNELS=1)
 endif()
 

@@ -38,6 +38,10 @@ Rectifier::Rectifier(const StereoCalibration& c) : size_(c.image_size) {
   // Fixed-point maps: the fastest form cv::remap takes, with bilinear interpolation.
   cv::initUndistortRectifyMap(c.K1, c.D1, c.R1, c.P1, size_, CV_16SC2, map1_left_, map2_left_);
   cv::initUndistortRectifyMap(c.K2, c.D2, c.R2, c.P2, size_, CV_16SC2, map1_right_, map2_right_);
+  if (internal::BilinearRemap::accelerated()) {
+    fast_left_ = std::make_unique<internal::BilinearRemap>(map1_left_, map2_left_, size_);
+    fast_right_ = std::make_unique<internal::BilinearRemap>(map1_right_, map2_right_, size_);
+  }
 }
 
 void Rectifier::rectify(const cv::Mat& left, const cv::Mat& right, cv::Mat& left_out,
@@ -60,6 +64,11 @@ void Rectifier::rectify(const cv::Mat& left, const cv::Mat& right, cv::Mat& left
   if (identity_) {
     gray_left_.copyTo(left_out);
     gray_right_.copyTo(right_out);
+    return;
+  }
+  if (fast_left_) {
+    fast_left_->apply(gray_left_, left_out);
+    fast_right_->apply(gray_right_, right_out);
     return;
   }
   cv::remap(gray_left_, left_out, map1_left_, map2_left_, cv::INTER_LINEAR);

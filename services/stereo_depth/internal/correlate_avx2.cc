@@ -35,7 +35,7 @@ inline void correlate_block(const CandidateRun& run, int kb, int32_t* dots) {
 }
 
 template <int Pairs>
-void correlate_run(const CandidateRun& run, int32_t* dots) {
+inline void correlate_run(const CandidateRun& run, int32_t* dots) {
   int kb = 0;
   // Four independent sums of eight hide the latency of the additions.
   for (; kb + 32 <= run.count; kb += 32)
@@ -69,6 +69,15 @@ inline int first_argmax(float* s, int count) {
   }
 }
 
+// One call per search does everything (correlation, cosines, argmax) with the window width fixed
+// at compile time for the common windows: no further calls, no runtime loop bounds.
+template <int Pairs>
+BestCandidate best_run(const CandidateRun& run, int32_t* dots, float* scores) {
+  correlate_run<Pairs>(run, dots);
+  cosines_from_dots(run, dots, scores);
+  return best_from_scores(run.count, scores);
+}
+
 }  // namespace
 
 void correlate_avx2(const CandidateRun& run, int32_t* dots) {
@@ -88,8 +97,14 @@ void score_avx2(const CandidateRun& run, int32_t* dots, float* scores) {
 }
 
 BestCandidate best_avx2(const CandidateRun& run, int32_t* dots, float* scores) {
-  score_avx2(run, dots, scores);
-  return best_from_scores(run.count, scores);
+  switch (run.pairs) {
+    case 3:
+      return best_run<3>(run, dots, scores);
+    case 5:
+      return best_run<5>(run, dots, scores);
+    default:
+      return best_run<0>(run, dots, scores);
+  }
 }
 
 }  // namespace pmesh::stereo::internal

@@ -15,8 +15,8 @@ inline int32_t window_pair(const pmesh::stereo::internal::CandidateRun& run, int
 // whole vectors, with no scalar tail for the short runs of the fine search. The candidate arrays
 // are readable that far (see CandidateRun).
 inline void cosines_from_dots(const pmesh::stereo::internal::CandidateRun& run,
-                              const int32_t* dots, float* out) {
-  const float* in = run.inv_norms;
+                              const int32_t* __restrict dots, float* __restrict out) {
+  const float* __restrict in = run.inv_norms;
   const int count = (run.count + 7) & ~7;
   if (run.sums == nullptr) {
     const float inv1 = run.window_inv_norm;
@@ -24,7 +24,7 @@ inline void cosines_from_dots(const pmesh::stereo::internal::CandidateRun& run,
       out[k] = static_cast<float>(dots[k]) * inv1 * in[k];
     return;
   }
-  const int32_t* sb = run.sums;
+  const int32_t* __restrict sb = run.sums;
   const int nn = run.rows * run.rows;
   const int sum1 = run.window_sum;
   const float scale = run.window_inv_norm / static_cast<float>(nn);

@@ -2,6 +2,42 @@
 // namespace by window_norms.cc (the baseline) and by correlate_avx2.cc, so that each instruction
 // set gets its own vectorised copy and none is shared. See window_norms.h for what it computes.
 //
+// out[x] = sum of col[x - N / 2 .. x + N / 2] for x in [from, to): with N fixed at compile time
+// the sum unrolls and the loop over x vectorises, instead of a running sum's serial chain.
+template <int N>
+inline void box_row(const int32_t* __restrict col, int32_t* __restrict out, int from, int to) {
+  for (int x = from; x < to; ++x) {
+    int32_t acc = 0;
+    for (int c = 0; c < N; ++c)
+      acc += col[x - N / 2 + c];
+    out[x] = acc;
+  }
+}
+
+// The same for any odd n: a running sum.
+inline void box_row_any(const int32_t* col, int32_t* out, int n, int from, int to) {
+  const int half = n / 2;
+  int32_t acc = 0;
+  for (int c = from - half; c <= from + half; ++c)
+    acc += col[c];
+  for (int x = from;; ++x) {
+    out[x] = acc;
+    if (x + 1 >= to) break;
+    acc += col[x + half + 1] - col[x - half];
+  }
+}
+
+inline void box_row_n(const int32_t* col, int32_t* out, int n, int from, int to) {
+  switch (n) {
+    case 5:
+      return box_row<5>(col, out, from, to);
+    case 9:
+      return box_row<9>(col, out, from, to);
+    default:
+      return box_row_any(col, out, n, from, to);
+  }
+}
+
 // `scratch` holds 4 * w ints and `energy` w floats; `sums` may be null.
 inline void window_norm_rows(const uint8_t* gray, std::size_t gray_step, int w, int h, int n,
                              bool zero_mean, float min_norm2, float* inv_norm,
@@ -46,21 +82,11 @@ inline void window_norm_rows(const uint8_t* gray, std::size_t gray_step, int w, 
         col_sq[x] += in[x] * in[x] - gone[x] * gone[x];
       }
     }
-    // The sliding sums alone (a short dependency chain), then the energy and its inverse square
-    // root in separate loops the compiler vectorises.
+    // The window sums along the row, then the energy and its inverse square root, each in a
+    // loop of its own that the compiler vectorises.
     int32_t* s_out = sum_out != nullptr ? sum_out : row_sum;
-    int s = 0, ss = 0;
-    for (int c = 0; c < n; ++c) {
-      s += col[c];
-      ss += col_sq[c];
-    }
-    for (int x = half;; ++x) {
-      s_out[x] = s;
-      row_sq[x] = ss;
-      if (x + half + 1 >= w) break;
-      s += col[x + half + 1] - col[x - half];
-      ss += col_sq[x + half + 1] - col_sq[x - half];
-    }
+    box_row_n(col, s_out, n, half, w - half);
+    box_row_n(col_sq, row_sq, n, half, w - half);
     if (sum_out != nullptr) {
       for (int x = 0; x < half; ++x)
         sum_out[x] = sum_out[w - 1 - x] = 0;
