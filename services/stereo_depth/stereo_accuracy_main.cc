@@ -23,6 +23,7 @@ struct Mode {
   const char* name;
   bool zero_mean, subpixel, lr_check, coarse_to_fine;
   double max_edge_slope = 0;
+  bool lr_full_reverse = false;  // the LR check's search back refined at full resolution too
 };
 
 const Mode kModes[] = {
@@ -34,6 +35,7 @@ const Mode kModes[] = {
     {"NCC + coarse-to-fine", true, false, false, true},
     {"NCC + subpixel + LR + no horizontal edges", true, true, true, false, 2.0},
     {"best: NCC+sub+LR+c2f+no horiz. edges", true, true, true, true, 2.0},
+    {"best, LR search back refined", true, true, true, true, 2.0, true},
 };
 
 void print(const char* name, const AccuracyFigures& f) {
@@ -79,6 +81,7 @@ int main(int argc, char** argv) {
       o.matcher.subpixel = mode.subpixel;
       o.matcher.lr_check = mode.lr_check;
       o.matcher.coarse_to_fine = mode.coarse_to_fine;
+      o.matcher.lr_full_reverse = mode.lr_full_reverse;
       o.contours.max_edge_slope = mode.max_edge_slope;
       StereoPipeline pipeline(identity, o);
       const StereoResult& r = pipeline.process(aloe.left, aloe.right);
@@ -109,6 +112,7 @@ int main(int argc, char** argv) {
         o.matcher.subpixel = mode.subpixel;
         o.matcher.lr_check = mode.lr_check;
         o.matcher.coarse_to_fine = mode.coarse_to_fine;
+        o.matcher.lr_full_reverse = mode.lr_full_reverse;
         o.contours.max_edge_slope = mode.max_edge_slope;
         const double z = distance - o.mount.forward_m;
         // A box 0.5 m wide standing on the floor, 0.5 m tall (camera y points down).

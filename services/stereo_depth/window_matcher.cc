@@ -7,7 +7,6 @@
 #include <stdexcept>
 
 #include "services/stereo_depth/internal/correlate.h"
-#include "services/stereo_depth/internal/window_norms.h"
 
 namespace pmesh::stereo {
 namespace {
@@ -23,30 +22,41 @@ int round_up8(int k) {
 // One image prepared for matching: its pixels as 16-bit pairs (see internal/correlate.h) in
 // padded rows, the inverse norm of the window around every pixel (0 where the window is flat)
 // and, for zero-mean windows, each window's exact intensity sum.
+//
+// The rows are prepared lazily, in bands a little ahead of the rows being matched (ensure()), not
+// all at once: a band is written just before it is read, while it is still in the cache, instead
+// of the whole frame's 10 MB going out to memory and coming back.
 struct WindowMatcher::Level {
+  static constexpr int kAhead = 16;  // rows prepared past the one asked for
+
   int n = 0;
   int h = 0;
   int pairs_per_row = 0;  // (n + 1) / 2
   int width = 0;
   int height = 0;
   bool zero_mean = false;
-  cv::Mat gray;      // CV_8U, the image itself (shared, not copied)
-  cv::Mat pairs;     // CV_32S, height x (width + kPad)
-  cv::Mat inv_norm;  // CV_32F, height x width
-  cv::Mat sums;      // CV_32S, window sums (zero-mean windows only)
-  std::vector<int> int_scratch;
+  cv::Mat gray;                      // CV_8U, the image itself (shared, not copied)
+  cv::Mat pairs;                     // CV_32S, height x (width + kPad)
+  cv::Mat inv_norm;                  // CV_32F, height x width
+  cv::Mat sums;                      // CV_32S, window sums (zero-mean windows only)
+  std::vector<int32_t> int_scratch;  // the norms' running column sums, between bands
   std::vector<float> float_scratch;
+  internal::NormsFn norms = nullptr;
+  int pairs_ready = 0;  // rows [0, pairs_ready) of `pairs` hold this frame
+  int norms_ready = 0;  // rows [0, norms_ready) of `inv_norm` and `sums` hold this frame
 
   std::size_t stride() const { return pairs.step1(); }
   // Smallest squared norm that is not "flat": a standard deviation of half a gray level for
   // zero-mean windows, anything but black for raw ones.
   float min_norm2() const { return zero_mean ? 0.25f * n * n : 1e-3f; }
 
-  void prepare(const cv::Mat& image, int window, bool zm) {
+  // A new frame: allocation only (once per image size); the rows come with ensure().
+  void begin(const cv::Mat& image, int window, bool zm, internal::NormsFn norms_fn) {
     n = window;
     h = window / 2;
     pairs_per_row = (window + 1) / 2;
     zero_mean = zm;
+    norms = norms_fn;
     gray = image;
     width = image.cols;
     height = image.rows;
@@ -54,11 +64,40 @@ struct WindowMatcher::Level {
       pairs.create(height, width + kPad, CV_32S);
       pairs.colRange(width, width + kPad).setTo(0);
     }
-    for (int y = 0; y < height; ++y)
-      internal::make_pair_row(image.ptr<uint8_t>(y), width, pairs.ptr<int32_t>(y));
-    internal::window_inverse_norms(image, n, zero_mean, min_norm2(), inv_norm, int_scratch,
-                                   float_scratch, zero_mean ? &sums : nullptr);
+    inv_norm.create(height, width, CV_32F);
+    if (zero_mean) sums.create(height, width, CV_32S);
     CV_Assert(inv_norm.isContinuous() && (!zero_mean || sums.isContinuous()));
+    int_scratch.resize(static_cast<std::size_t>(4 * width));
+    float_scratch.resize(static_cast<std::size_t>(width));
+    pairs_ready = norms_ready = 0;
+  }
+
+  // Makes every window centred on a row <= y (and all its candidates) readable.
+  void ensure(int y) {
+    if (y < norms_ready) return;
+    const int norms_to = std::min(height, std::max(y + 1, norms_ready + kAhead));
+    const int pairs_to = std::min(height, norms_to + h);
+    for (; pairs_ready < pairs_to; ++pairs_ready)
+      internal::make_pair_row(gray.ptr<uint8_t>(pairs_ready), width,
+                              pairs.ptr<int32_t>(pairs_ready));
+    internal::NormRequest q;
+    q.gray = gray.ptr<uint8_t>();
+    q.gray_step = gray.step1();
+    q.width = width;
+    q.height = height;
+    q.window = n;
+    q.zero_mean = zero_mean;
+    q.min_norm2 = min_norm2();
+    q.inv_norm = inv_norm.ptr<float>();
+    q.inv_step = inv_norm.step1();
+    q.sums = zero_mean ? sums.ptr<int32_t>() : nullptr;
+    q.sums_step = zero_mean ? sums.step1() : 0;
+    q.scratch = int_scratch.data();
+    q.energy = float_scratch.data();
+    q.row_begin = norms_ready;
+    q.row_end = norms_to;
+    norms(q);
+    norms_ready = norms_to;
   }
 
   // Points `run` at the window around (x, y) (read in place, see internal/correlate.h); false
@@ -145,17 +184,16 @@ void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
     throw std::invalid_argument("image smaller than the window");
   ++frame_;
   if (frame_ == 0) ++frame_;  // 0 marks "never" in the caches
-  levels_[0].prepare(left, n, options_.zero_mean);
-  levels_[1].prepare(right, n, options_.zero_mean);
+  levels_[0].begin(left, n, options_.zero_mean, kernel_.norms);
+  levels_[1].begin(right, n, options_.zero_mean, kernel_.norms);
   if (options_.coarse_to_fine) {
     const int nc = options_.coarse_window > 0 ? options_.coarse_window : (n / 2) | 1;
-    cv::Mat half_left, half_right;
-    cv::pyrDown(left, half_left);
-    cv::pyrDown(right, half_right);
-    levels_[2].prepare(half_left, nc, options_.zero_mean);
-    levels_[3].prepare(half_right, nc, options_.zero_mean);
+    cv::pyrDown(left, half_left_);
+    cv::pyrDown(right, half_right_);
+    levels_[2].begin(half_left_, nc, options_.zero_mean, kernel_.norms);
+    levels_[3].begin(half_right_, nc, options_.zero_mean, kernel_.norms);
     for (auto& cache : caches_)
-      cache.resize(half_left.cols, half_left.rows, options_.coarse_candidates);
+      cache.resize(half_left_.cols, half_left_.rows, options_.coarse_candidates);
   }
 }
 
@@ -181,8 +219,10 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   cache.count[idx] = 0;
   internal::CandidateRun run;
   if (!source.window_at(xc, yc, run)) return;
+  // Coarse disparity D stands for 2 D - 1 .. 2 D + 1 at full resolution, and the fine search
+  // reaches fine_radius beyond: D = max / 2 covers the largest disparity.
   const int dlo = options_.min_disparity / 2;
-  const int dhi = (options_.max_disparity + 1) / 2;
+  const int dhi = options_.max_disparity / 2;
   int jlo = forward ? xc - dhi : xc + dlo;
   int jhi = forward ? xc - dlo : xc + dhi;
   jlo = std::max(jlo, h);
@@ -303,6 +343,12 @@ WindowMatcher::Outcome WindowMatcher::match_pixel(cv::Point p, Match& out) {
   if (p.x < h || p.y < h || p.x >= left.width - h || p.y >= left.height - h)
     return Outcome::kOutside;
   const bool c2f = options_.coarse_to_fine;
+  levels_[0].ensure(p.y);
+  levels_[1].ensure(p.y);
+  if (c2f) {
+    levels_[2].ensure(p.y / 2);
+    levels_[3].ensure(p.y / 2);
+  }
   float d = 0, score = 0;
   int di = 0;
   if (!search(left, levels_[1], c2f ? &levels_[2] : nullptr, c2f ? &levels_[3] : nullptr,
@@ -310,7 +356,16 @@ WindowMatcher::Outcome WindowMatcher::match_pixel(cv::Point p, Match& out) {
     return score <= -2 ? Outcome::kFlat : Outcome::kBelowThreshold;
   }
   if (score < options_.threshold) return Outcome::kBelowThreshold;
-  if (options_.lr_check) {
+  if (options_.lr_check && c2f && !options_.lr_full_reverse) {
+    // The reverse search at the coarse level only: its disparity, doubled, must agree with the
+    // forward one. As accurate on Aloe as refining it too, for half the cost of the check.
+    const int* back = nullptr;
+    int back_count = 0;
+    coarse_candidates(levels_[3], levels_[2], caches_[1], p.x - di, p.y, false, back, back_count);
+    if (back_count == 0 || std::abs(2 * back[0] - di) > options_.lr_tolerance) {
+      return Outcome::kLrRejected;
+    }
+  } else if (options_.lr_check) {
     float d_back = 0, s_back = 0;
     int di_back = 0;
     const int xr = p.x - di;

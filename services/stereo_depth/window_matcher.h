@@ -8,7 +8,9 @@
 //                   positive intensities otherwise all point roughly the same way;
 //   subpixel        refine the disparity by a parabola through the best cosine and its neighbours;
 //   lr_check        search back from the matched right window and keep the match only when the
-//                   left-right disparities agree;
+//                   left-right disparities agree (with coarse_to_fine, the search back stops at
+//                   the coarse level unless lr_full_reverse: on Aloe that is as accurate, and
+//                   half the check's cost);
 //   coarse_to_fine  fewer, better candidates: search a half-resolution pair first, then only
 //                   around its best few disparities at full resolution.
 // Speed: window norms and sums come from one pass of running sums per frame; the inner loop is an
@@ -36,7 +38,8 @@ struct MatcherOptions {
   bool zero_mean = false;
   bool subpixel = false;
   bool lr_check = false;
-  float lr_tolerance = 1.0f;  // pixels
+  float lr_tolerance = 1.0f;     // pixels
+  bool lr_full_reverse = false;  // with coarse_to_fine: refine the search back at full resolution
   bool coarse_to_fine = false;
   int coarse_candidates = 1;  // coarse disparities refined at full resolution
   int fine_radius = 3;        // full-resolution pixels searched around each coarse candidate
@@ -102,6 +105,7 @@ class WindowMatcher {
   const internal::CorrelateKernel& kernel_;
   std::vector<Level> levels_;        // [0] left, [1] right, [2] coarse left, [3] coarse right
   std::vector<CoarseCache> caches_;  // forward, reverse
+  cv::Mat half_left_, half_right_;   // the coarse pair
   std::vector<float> scores_;        // scratch: one row of candidate scores
   std::vector<int32_t> dots_;        // scratch: one row of integer dot products
   uint32_t frame_ = 0;

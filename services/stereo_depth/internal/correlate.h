@@ -77,8 +77,12 @@ struct NormRequest {
   std::size_t inv_step = 0;  // floats per row
   int32_t* sums = nullptr;   // may be null
   std::size_t sums_step = 0;
-  int32_t* scratch = nullptr;  // 4 * width
+  int32_t* scratch = nullptr;  // 4 * width; carries the running column sums between calls
   float* energy = nullptr;     // width
+  // The rows computed by one call, [row_begin, row_end) (-1: to the last). An image may be done
+  // in consecutive pieces, the first starting at row 0, with the same scratch throughout.
+  int row_begin = 0;
+  int row_end = -1;
 };
 using NormsFn = void (*)(const NormRequest& request);
 

@@ -12,12 +12,15 @@ namespace {
 #include "services/stereo_depth/internal/window_norm_rows.inc"
 
 // `Blocks` accumulators of eight positions each, starting at position kb. `Pairs` > 0 fixes the
-// window width at compile time (the common windows, fully unrolled); 0 reads it from the run.
+// window width at compile time (the common windows, fully unrolled); 0 reads it from the run. A
+// single block keeps two partial sums (even and odd window rows) so that its additions do not
+// form one long serial chain; integer addition makes the order irrelevant.
 template <int Blocks, int Pairs>
 inline void correlate_block(const CandidateRun& run, int kb, int32_t* dots) {
   const int pairs = Pairs > 0 ? Pairs : run.pairs;
-  __m256i a[Blocks];
-  for (int b = 0; b < Blocks; ++b)
+  constexpr int kSums = Blocks == 1 ? 2 : Blocks;
+  __m256i a[kSums];
+  for (int b = 0; b < kSums; ++b)
     a[b] = _mm256_setzero_si256();
   for (int r = 0; r < run.rows; ++r) {
     const int32_t* row = run.base + static_cast<std::size_t>(r) * run.stride + kb;
@@ -26,10 +29,12 @@ inline void correlate_block(const CandidateRun& run, int kb, int32_t* dots) {
       const int32_t* p = row + 2 * i;
       for (int b = 0; b < Blocks; ++b) {
         const __m256i c = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p + 8 * b));
-        a[b] = _mm256_add_epi32(a[b], _mm256_madd_epi16(v, c));
+        const int sum = Blocks == 1 ? (r & 1) : b;
+        a[sum] = _mm256_add_epi32(a[sum], _mm256_madd_epi16(v, c));
       }
     }
   }
+  if constexpr (Blocks == 1) a[0] = _mm256_add_epi32(a[0], a[1]);
   for (int b = 0; b < Blocks; ++b)
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(dots + kb + 8 * b), a[b]);
 }
@@ -113,7 +118,8 @@ namespace pmesh::stereo::internal {
 
 void norms_avx2(const NormRequest& q) {
   window_norm_rows(q.gray, q.gray_step, q.width, q.height, q.window, q.zero_mean, q.min_norm2,
-                   q.inv_norm, q.inv_step, q.sums, q.sums_step, q.scratch, q.energy);
+                   q.inv_norm, q.inv_step, q.sums, q.sums_step, q.scratch, q.energy, q.row_begin,
+                   q.row_end < 0 ? q.height : q.row_end);
 }
 
 }  // namespace pmesh::stereo::internal

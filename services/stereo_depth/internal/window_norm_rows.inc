@@ -38,23 +38,26 @@ inline void box_row_n(const int32_t* col, int32_t* out, int n, int from, int to)
   }
 }
 
-// `scratch` holds 4 * w ints and `energy` w floats; `sums` may be null.
+// `scratch` holds 4 * w ints and `energy` w floats; `sums` may be null. Rows [row_begin, row_end)
+// are computed; a call that does not start at row 0 continues the previous call's column sums.
 inline void window_norm_rows(const uint8_t* gray, std::size_t gray_step, int w, int h, int n,
-                             bool zero_mean, float min_norm2, float* inv_norm,
-                             std::size_t inv_step, int32_t* sums, std::size_t sums_step,
-                             int32_t* scratch, float* energy) {
+                             bool zero_mean, float min_norm2, float* inv_norm, std::size_t inv_step,
+                             int32_t* sums, std::size_t sums_step, int32_t* scratch, float* energy,
+                             int row_begin, int row_end) {
   const int half = n / 2;
-  int32_t* col = scratch;          // sum of I over the window's rows, per column
-  int32_t* col_sq = col + w;       // sum of I^2
-  int32_t* row_sum = col_sq + w;   // window sums of I along the current row
-  int32_t* row_sq = row_sum + w;   // window sums of I^2
-  for (int x = 0; x < w; ++x)
-    col[x] = col_sq[x] = 0;
-  for (int r = 0; r < n; ++r) {
-    const uint8_t* g = gray + static_cast<std::size_t>(r) * gray_step;
-    for (int x = 0; x < w; ++x) {
-      col[x] += g[x];
-      col_sq[x] += g[x] * g[x];
+  int32_t* col = scratch;         // sum of I over the window's rows, per column
+  int32_t* col_sq = col + w;      // sum of I^2
+  int32_t* row_sum = col_sq + w;  // window sums of I along the current row
+  int32_t* row_sq = row_sum + w;  // window sums of I^2
+  if (row_begin == 0) {
+    for (int x = 0; x < w; ++x)
+      col[x] = col_sq[x] = 0;
+    for (int r = 0; r < n; ++r) {
+      const uint8_t* g = gray + static_cast<std::size_t>(r) * gray_step;
+      for (int x = 0; x < w; ++x) {
+        col[x] += g[x];
+        col_sq[x] += g[x] * g[x];
+      }
     }
   }
   const float inv_nn = 1.0f / static_cast<float>(n * n);
@@ -62,7 +65,7 @@ inline void window_norm_rows(const uint8_t* gray, std::size_t gray_step, int w, 
   // n^4 255^2 < 2^31 up to n = 13: the zero-mean energy n^2 sum(I^2) - sum(I)^2 is then an exact
   // 32-bit integer and the loop vectorises; larger windows take 64 bits.
   const bool exact32 = n <= 13;
-  for (int y = 0; y < h; ++y) {
+  for (int y = row_begin; y < row_end; ++y) {
     float* out = inv_norm + static_cast<std::size_t>(y) * inv_step;
     int32_t* sum_out = sums != nullptr ? sums + static_cast<std::size_t>(y) * sums_step : nullptr;
     if (y < half || y >= h - half) {

@@ -12,7 +12,8 @@ namespace {
 
 void norms_baseline(const NormRequest& q) {
   window_norm_rows(q.gray, q.gray_step, q.width, q.height, q.window, q.zero_mean, q.min_norm2,
-                   q.inv_norm, q.inv_step, q.sums, q.sums_step, q.scratch, q.energy);
+                   q.inv_norm, q.inv_step, q.sums, q.sums_step, q.scratch, q.energy, q.row_begin,
+                   q.row_end < 0 ? q.height : q.row_end);
 }
 
 void window_inverse_norms(const cv::Mat& gray, int n, bool zero_mean, float min_norm2,
