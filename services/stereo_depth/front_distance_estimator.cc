@@ -1,6 +1,8 @@
 #include "services/stereo_depth/front_distance_estimator.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 
 namespace pmesh::stereo {
@@ -24,6 +26,23 @@ FrontDistanceEstimator::FrontDistanceEstimator(FrontRegion region, Triangulator 
   if (region_.min_cluster < 1) throw std::invalid_argument("front region min_cluster must be >= 1");
 }
 
+void FrontDistanceEstimator::sort_nearest_first() {
+  // Largest disparity first, ties in arrival order. The disparities are positive, so their bit
+  // patterns order like unsigned integers: one sort of 64-bit keys (inverted bits, index) and a
+  // gather costs a third of sorting the 16-byte candidates with a float comparison.
+  keys_.clear();
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    uint32_t bits = 0;
+    std::memcpy(&bits, &candidates_[i].disparity, sizeof bits);
+    keys_.push_back((static_cast<uint64_t>(~bits) << 32) | i);
+  }
+  std::sort(keys_.begin(), keys_.end());
+  sorted_.clear();
+  for (const uint64_t key : keys_)
+    sorted_.push_back(candidates_[key & 0xffffffffu]);
+  candidates_.swap(sorted_);
+}
+
 FrontDistance FrontDistanceEstimator::estimate(const std::vector<Match>& matches,
                                                cv::Size image_size,
                                                std::vector<cv::Point3f>* points) {
@@ -42,8 +61,7 @@ FrontDistance FrontDistanceEstimator::estimate(const std::vector<Match>& matches
     if (p.z < region_.min_height_m || p.z > region_.max_height_m) continue;
     candidates_.push_back({m.disparity, p});
   }
-  std::sort(candidates_.begin(), candidates_.end(),
-            [](const Candidate& a, const Candidate& b) { return a.disparity > b.disparity; });
+  sort_nearest_first();
   if (points != nullptr) {
     points->clear();
     for (const Candidate& c : candidates_)

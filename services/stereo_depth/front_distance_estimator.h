@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <cstdint>
 #include <vector>
 
 #include "services/stereo_depth/triangulator.h"
@@ -54,7 +55,11 @@ class FrontDistanceEstimator {
   };
   FrontRegion region_;
   Triangulator triangulator_;
-  std::vector<Candidate> candidates_;  // reused
+  void sort_nearest_first();
+
+  std::vector<Candidate> candidates_;  // reused, like the rest
+  std::vector<Candidate> sorted_;
+  std::vector<uint64_t> keys_;
   std::vector<float> scratch_;
 };
 

@@ -13,10 +13,14 @@ Triangulator::Triangulator(const cv::Mat& Q, CameraMount mount) : mount_(mount) 
 }
 
 cv::Point3f Triangulator::camera_point(float x, float y, float d) const {
-  const cv::Vec4d h = q_ * cv::Vec4d(x, y, d, 1.0);
-  if (h[3] == 0) return {0, 0, 0};
-  return {static_cast<float>(h[0] / h[3]), static_cast<float>(h[1] / h[3]),
-          static_cast<float>(h[2] / h[3])};
+  // Q (x, y, d, 1) written out, with one division: this runs for every match of every frame.
+  const double* q = q_.val;
+  const double hw = q[12] * x + q[13] * y + q[14] * d + q[15];
+  if (hw == 0) return {0, 0, 0};
+  const double inv = 1.0 / hw;
+  return {static_cast<float>((q[0] * x + q[1] * y + q[2] * d + q[3]) * inv),
+          static_cast<float>((q[4] * x + q[5] * y + q[6] * d + q[7]) * inv),
+          static_cast<float>((q[8] * x + q[9] * y + q[10] * d + q[11]) * inv)};
 }
 
 cv::Point3f Triangulator::to_robot(const cv::Point3f& c) const {

@@ -135,21 +135,26 @@ struct WindowMatcher::Level {
 
 // Per coarse pixel, the best few coarse disparities, valid for the frame in `stamp`.
 struct WindowMatcher::CoarseCache {
+  // One entry per coarse pixel, everything a lookup needs in 8 bytes (one cache line touched);
+  // more than one candidate per pixel lives in `more`.
+  struct Entry {
+    uint32_t stamp = 0;  // the frame it was computed in; 0 never
+    int16_t best = 0;    // the best coarse disparity
+    uint8_t count = 0;   // candidates found (0: none, a flat window)
+  };
   int width = 0;
   int height = 0;
   int slots = 0;
-  std::vector<uint32_t> stamp;
-  std::vector<uint8_t> count;
-  std::vector<int16_t> candidates;
+  std::vector<Entry> entries;
+  std::vector<int16_t> more;  // slots > 1: `slots` candidates per pixel, best first
 
   void resize(int w, int h, int m) {
     if (w == width && h == height && m == slots) return;
     width = w;
     height = h;
     slots = m;
-    stamp.assign(static_cast<std::size_t>(w) * h, 0);
-    count.assign(static_cast<std::size_t>(w) * h, 0);
-    candidates.assign(static_cast<std::size_t>(w) * h * m, 0);
+    entries.assign(static_cast<std::size_t>(w) * h, Entry{});
+    more.assign(m > 1 ? static_cast<std::size_t>(w) * h * m : 0, 0);
   }
 };
 
@@ -200,7 +205,7 @@ void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
 void WindowMatcher::coarse_candidates(const Level& source, const Level& target, CoarseCache& cache,
                                       int x, int y, bool forward, const int*& candidates,
                                       int& count) {
-  thread_local int out[16];
+  int* out = coarse_out_;
   candidates = out;
   count = 0;
   const int xc = x / 2;
@@ -208,15 +213,19 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   const int h = source.h;
   if (xc < h || yc < h || xc >= source.width - h || yc >= source.height - h) return;
   const std::size_t idx = static_cast<std::size_t>(yc) * cache.width + xc;
-  const int16_t* stored = &cache.candidates[idx * cache.slots];
-  if (cache.stamp[idx] == frame_) {
-    count = cache.count[idx];
-    for (int i = 0; i < count; ++i)
-      out[i] = stored[i];
+  CoarseCache::Entry& entry = cache.entries[idx];
+  if (entry.stamp == frame_) {
+    count = entry.count;
+    if (cache.slots == 1) {
+      out[0] = entry.best;
+    } else {
+      for (int i = 0; i < count; ++i)
+        out[i] = cache.more[idx * cache.slots + i];
+    }
     return;
   }
-  cache.stamp[idx] = frame_;
-  cache.count[idx] = 0;
+  entry.stamp = frame_;
+  entry.count = 0;
   internal::CandidateRun run;
   if (!source.window_at(xc, yc, run)) return;
   // Coarse disparity D stands for 2 D - 1 .. 2 D + 1 at full resolution, and the fine search
@@ -237,8 +246,8 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
     const int j = jlo + kernel_.best(run, dots_.data(), s).k;
     out[0] = forward ? xc - j : j - xc;
     count = 1;
-    cache.candidates[idx] = static_cast<int16_t>(out[0]);
-    cache.count[idx] = 1;
+    entry.best = static_cast<int16_t>(out[0]);
+    entry.count = 1;
     return;
   }
   // The best local maxima of the coarse scores.
@@ -263,10 +272,11 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
     out[pos] = forward ? xc - j : j - xc;
   }
   count = n;
-  int16_t* dst = &cache.candidates[idx * cache.slots];
+  int16_t* dst = &cache.more[idx * cache.slots];
   for (int i = 0; i < n; ++i)
     dst[i] = static_cast<int16_t>(out[i]);
-  cache.count[idx] = static_cast<uint8_t>(n);
+  entry.best = static_cast<int16_t>(out[0]);
+  entry.count = static_cast<uint8_t>(n);
 }
 
 bool WindowMatcher::search(const Level& source, const Level& target, const Level* coarse_source,
@@ -332,7 +342,7 @@ void WindowMatcher::prefetch_pixel(cv::Point p) const {
   const CoarseCache& cache = caches_[0];
   const int xc = p.x / 2, yc = p.y / 2;
   if (xc < cache.width && yc < cache.height && xc >= 0 && yc >= 0) {
-    __builtin_prefetch(&cache.stamp[static_cast<std::size_t>(yc) * cache.width + xc]);
+    __builtin_prefetch(&cache.entries[static_cast<std::size_t>(yc) * cache.width + xc]);
     levels_[2].prefetch(xc, yc);
   }
 }

@@ -106,6 +106,7 @@ class WindowMatcher {
   std::vector<Level> levels_;        // [0] left, [1] right, [2] coarse left, [3] coarse right
   std::vector<CoarseCache> caches_;  // forward, reverse
   cv::Mat half_left_, half_right_;   // the coarse pair
+  int coarse_out_[16] = {};          // coarse_candidates' answer
   std::vector<float> scores_;        // scratch: one row of candidate scores
   std::vector<int32_t> dots_;        // scratch: one row of integer dot products
   uint32_t frame_ = 0;

@@ -42,7 +42,10 @@ inline void correlate_block(const CandidateRun& run, int kb, int32_t* dots) {
 template <int Pairs>
 inline void correlate_run(const CandidateRun& run, int32_t* dots) {
   int kb = 0;
-  // Four independent sums of eight hide the latency of the additions.
+  // The whole coarse range in one pass (each window word loaded once); four or more independent
+  // sums of eight hide the latency of the additions.
+  for (; kb + 64 <= run.count; kb += 64)
+    correlate_block<8, Pairs>(run, kb, dots);
   for (; kb + 32 <= run.count; kb += 32)
     correlate_block<4, Pairs>(run, kb, dots);
   for (; kb + 16 <= run.count; kb += 16)
