@@ -17,8 +17,11 @@ struct ContourOptions {
   int element_size = 5;        // pixels, odd
   int opening_iterations = 1;  // the opening applied first
   int closing_repeats = 2;     // how many times the closing is applied after it
-  double canny_low = 40;       // hysteresis thresholds
-  double canny_high = 120;
+  // Hysteresis thresholds. The matcher's cost follows the number of contour pixels: 50/150 gives
+  // 30 % fewer of them than 40/120 on Aloe (so 3x StereoBM's speed instead of 2.7x) for 0.3
+  // points less within-1-px accuracy (97.3 % against 97.7 %); see the README.
+  double canny_low = 50;
+  double canny_high = 150;
   int margin = 4;  // contour pixels closer than this to the border are dropped (window / 2)
   // Not in the published method (0 = off): drop contour pixels whose edge is closer to
   // horizontal than this, i.e. keep only |gy| <= max_edge_slope * |gx|. Along a row, a

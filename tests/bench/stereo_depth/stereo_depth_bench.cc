@@ -9,12 +9,16 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "services/stereo_depth/contour_extractor.h"
 #include "services/stereo_depth/disparity_accuracy.h"
 #include "services/stereo_depth/edge_detector.h"
+#include "services/stereo_depth/internal/correlate.h"
 #include "services/stereo_depth/stereo_pipeline.h"
 #include "services/stereo_depth/synthetic_scene.h"
 
@@ -55,15 +59,16 @@ const Pair& pair() {
   return p;
 }
 
-enum Mode { kPublished, kNcc, kNccSubpixelLr, kBest, kBestNoCoarse, kBestStrongEdges };
+enum Mode { kPublished, kNcc, kNccSubpixelLr, kBest, kBestNoCoarse, kBestCanny40, kBestCanny60 };
 
 PipelineOptions options(Mode mode) {
   PipelineOptions o;
   o.matcher.max_disparity = kMaxDisparity;
-  if (mode == kBestStrongEdges) {
-    // The best mode with Canny 60/180: fewer, stronger contours.
-    o.contours.canny_low = 60;
-    o.contours.canny_high = 180;
+  if (mode == kBestCanny40 || mode == kBestCanny60) {
+    // The best mode with more (Canny 40/120) or fewer (60/180) contour pixels than the default
+    // 50/150: the method's cost follows the number of contour pixels.
+    o.contours.canny_low = mode == kBestCanny40 ? 40 : 60;
+    o.contours.canny_high = mode == kBestCanny40 ? 120 : 180;
     mode = kBest;
   }
   o.matcher.zero_mean = mode != kPublished;
@@ -105,7 +110,8 @@ BENCHMARK(BM_Pipeline)
     ->Arg(kNccSubpixelLr)
     ->Arg(kBestNoCoarse)
     ->Arg(kBest)
-    ->Arg(kBestStrongEdges)
+    ->Arg(kBestCanny40)
+    ->Arg(kBestCanny60)
     ->Unit(benchmark::kMillisecond);
 
 void BM_StereoBM(benchmark::State& state) {
@@ -132,8 +138,43 @@ void BM_StereoSGBM(benchmark::State& state) {
 }
 BENCHMARK(BM_StereoSGBM)->Unit(benchmark::kMillisecond);
 
+// The speed goal itself, robust to a shared machine whose speed drifts between benchmarks: every
+// iteration times one StereoBM run and one pipeline frame back to back, and `speedup` is the
+// ratio of their medians. Arg: the pipeline mode.
+void BM_SpeedupOverStereoBM(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const Pair& p = pair();
+  StereoPipeline pipeline(p.calibration, options(static_cast<Mode>(state.range(0))));
+  auto bm = cv::StereoBM::create(kMaxDisparity + 1, 15);
+  cv::Mat disparity;
+  std::vector<double> bm_ms, pipeline_ms;
+  using Clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    bm->compute(p.left, p.right, disparity);
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(pipeline.process(p.left, p.right).front.distance_m);
+    const auto t2 = Clock::now();
+    bm_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    pipeline_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  state.counters["stereobm_ms"] = median(bm_ms);
+  state.counters["pipeline_ms"] = median(pipeline_ms);
+  state.counters["speedup"] = median(bm_ms) / median(pipeline_ms);
+  state.SetLabel(std::string("kernel ") + std::string(internal::chosen_correlate_kernel().name));
+}
+BENCHMARK(BM_SpeedupOverStereoBM)
+    ->ArgName("mode")
+    ->Arg(kBest)
+    ->Arg(kBestCanny40)
+    ->Unit(benchmark::kMillisecond);
+
 // The contours stage's edge detector alone, beside cv::Canny on the same image: the left image
-// after the pipeline's morphology (default ContourOptions), thresholds 40/120. Same edges.
+// after the pipeline's morphology (default ContourOptions, thresholds 50/150). Same edges.
 const cv::Mat& morphology_image() {
   static const cv::Mat m = [] {
     ContourExtractor extractor{ContourOptions{}};
