@@ -3,7 +3,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "services/stereo_depth/synthetic_scene.h"
 #include "services/stereo_depth/window_matcher.h"
@@ -167,6 +169,100 @@ TEST(WindowMatcher, RejectsBadOptionsAndImages) {
                std::invalid_argument);
   EXPECT_THROW(ok.set_images(cv::Mat(50, 50, CV_16UC1), cv::Mat(50, 50, CV_16UC1)),
                std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pmesh::stereo
+
+namespace pmesh::stereo {
+namespace {
+
+// The rows are prepared lazily, a band ahead of the pixels being matched: pixels in any order,
+// one pixel at a time, and a second frame must all give what one sorted pass gives.
+TEST(WindowMatcher, AnyPixelOrderGivesTheSameMatches) {
+  const cv::Mat left = random_texture({320, 240}, 11);
+  const cv::Mat right = shifted(left, 17);
+  MatcherOptions o = options_for(kPresets[3]);
+  o.subpixel = true;
+  std::vector<cv::Point> pixels = grid(left.size(), 5, 3);
+  WindowMatcher matcher(o);
+  matcher.set_images(left, right);
+  std::vector<Match> sorted;
+  matcher.match(pixels, sorted);
+  ASSERT_GT(sorted.size(), pixels.size() / 2);
+
+  auto same = [](std::vector<Match> a, std::vector<Match> b) {
+    auto key = [](const Match& m) { return std::make_pair(m.y, m.x); };
+    std::sort(a.begin(), a.end(), [&](auto& p, auto& q) { return key(p) < key(q); });
+    std::sort(b.begin(), b.end(), [&](auto& p, auto& q) { return key(p) < key(q); });
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].disparity != b[i].disparity ||
+          a[i].score != b[i].score)
+        return false;
+    }
+    return true;
+  };
+  WindowMatcher fresh(o);
+  fresh.set_images(left, right);
+  std::vector<cv::Point> reversed(pixels.rbegin(), pixels.rend());
+  std::vector<Match> backwards;
+  fresh.match(reversed, backwards);
+  EXPECT_TRUE(same(sorted, backwards));
+
+  WindowMatcher one_by_one(o);
+  one_by_one.set_images(left, right);
+  std::vector<Match> singles;
+  for (std::size_t i = 0; i < pixels.size(); i += 2) {  // every other, from the bottom up
+    const cv::Point p = pixels[pixels.size() - 1 - i];
+    if (auto m = one_by_one.match_one(p)) singles.push_back(*m);
+  }
+  std::vector<cv::Point> every_other;
+  for (std::size_t i = 0; i < pixels.size(); i += 2)
+    every_other.push_back(pixels[pixels.size() - 1 - i]);
+  std::vector<Match> batch;
+  matcher.match(every_other, batch);  // the first matcher, on the same frame again
+  EXPECT_TRUE(same(singles, batch));
+
+  // A new frame replaces the old one entirely.
+  const cv::Mat right2 = shifted(left, 9);
+  matcher.set_images(left, right2);
+  std::vector<Match> second;
+  matcher.match(pixels, second);
+  ASSERT_FALSE(second.empty());
+  std::size_t nine = 0;
+  for (const Match& m : second)
+    nine += std::abs(m.disparity - 9) < 0.5f;
+  EXPECT_GT(nine, second.size() * 95 / 100);
+}
+
+// With coarse-to-fine, the left-right check's search back stops at the coarse level unless
+// lr_full_reverse; on a plain shift both keep the true matches, and both reject the pixels whose
+// right window is occluded (here: replaced by other texture).
+TEST(WindowMatcher, CoarseAndFullSearchBackAgreeOnAShift) {
+  const cv::Mat left = random_texture({320, 240}, 5);
+  cv::Mat right = shifted(left, 21);
+  // An occluder in the right image: its windows match nothing on the left.
+  random_texture({60, 240}, 99).copyTo(right.colRange(140, 200));
+  std::vector<cv::Point> pixels = grid(left.size(), 5, 4);
+  for (bool full : {false, true}) {
+    MatcherOptions o = options_for(kPresets[3]);
+    o.lr_full_reverse = full;
+    WindowMatcher matcher(o);
+    matcher.set_images(left, right);
+    std::vector<Match> matches;
+    MatchStats stats;
+    matcher.match(pixels, matches, &stats);
+    std::size_t right_answer = 0, in_occluder = 0;
+    for (const Match& m : matches) {
+      right_answer += m.disparity == 21;
+      const float xr = static_cast<float>(m.x) - m.disparity;
+      in_occluder += xr > 144 && xr < 196;
+    }
+    EXPECT_GT(right_answer, matches.size() * 98 / 100) << "full " << full;
+    EXPECT_EQ(in_occluder, 0u) << "full " << full;
+    EXPECT_GT(stats.below_threshold + stats.lr_rejected, 0u) << "full " << full;
+  }
 }
 
 }  // namespace
