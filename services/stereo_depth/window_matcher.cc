@@ -42,6 +42,7 @@ struct WindowMatcher::Level {
   std::vector<int32_t> int_scratch;  // the norms' running column sums, between bands
   std::vector<float> float_scratch;
   internal::NormsFn norms = nullptr;
+  internal::PairRowFn pair_row = nullptr;
   int pairs_ready = 0;  // rows [0, pairs_ready) of `pairs` hold this frame
   int norms_ready = 0;  // rows [0, norms_ready) of `inv_norm` and `sums` hold this frame
 
@@ -51,12 +52,13 @@ struct WindowMatcher::Level {
   float min_norm2() const { return zero_mean ? 0.25f * n * n : 1e-3f; }
 
   // A new frame: allocation only (once per image size); the rows come with ensure().
-  void begin(const cv::Mat& image, int window, bool zm, internal::NormsFn norms_fn) {
+  void begin(const cv::Mat& image, int window, bool zm, const internal::CorrelateKernel& kernel) {
     n = window;
     h = window / 2;
     pairs_per_row = (window + 1) / 2;
     zero_mean = zm;
-    norms = norms_fn;
+    norms = kernel.norms;
+    pair_row = kernel.pair_row;
     gray = image;
     width = image.cols;
     height = image.rows;
@@ -78,8 +80,7 @@ struct WindowMatcher::Level {
     const int norms_to = std::min(height, std::max(y + 1, norms_ready + kAhead));
     const int pairs_to = std::min(height, norms_to + h);
     for (; pairs_ready < pairs_to; ++pairs_ready)
-      internal::make_pair_row(gray.ptr<uint8_t>(pairs_ready), width,
-                              pairs.ptr<int32_t>(pairs_ready));
+      pair_row(gray.ptr<uint8_t>(pairs_ready), width, pairs.ptr<int32_t>(pairs_ready));
     internal::NormRequest q;
     q.gray = gray.ptr<uint8_t>();
     q.gray_step = gray.step1();
@@ -189,14 +190,14 @@ void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
     throw std::invalid_argument("image smaller than the window");
   ++frame_;
   if (frame_ == 0) ++frame_;  // 0 marks "never" in the caches
-  levels_[0].begin(left, n, options_.zero_mean, kernel_.norms);
-  levels_[1].begin(right, n, options_.zero_mean, kernel_.norms);
+  levels_[0].begin(left, n, options_.zero_mean, kernel_);
+  levels_[1].begin(right, n, options_.zero_mean, kernel_);
   if (options_.coarse_to_fine) {
     const int nc = options_.coarse_window > 0 ? options_.coarse_window : (n / 2) | 1;
     cv::pyrDown(left, half_left_);
     cv::pyrDown(right, half_right_);
-    levels_[2].begin(half_left_, nc, options_.zero_mean, kernel_.norms);
-    levels_[3].begin(half_right_, nc, options_.zero_mean, kernel_.norms);
+    levels_[2].begin(half_left_, nc, options_.zero_mean, kernel_);
+    levels_[3].begin(half_right_, nc, options_.zero_mean, kernel_);
     for (auto& cache : caches_)
       cache.resize(half_left_.cols, half_left_.rows, options_.coarse_candidates);
   }

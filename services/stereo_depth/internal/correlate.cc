@@ -34,9 +34,7 @@ inline int first_argmax(float* s, int count) {
 }  // namespace
 
 void make_pair_row(const uint8_t* g, int width, int32_t* out) {
-  for (int k = 0; k + 1 < width; ++k)
-    out[k] = static_cast<int32_t>(g[k]) | (static_cast<int32_t>(g[k + 1]) << 16);
-  out[width - 1] = g[width - 1];
+  pair_row_loop(g, width, out);
 }
 
 void correlate_reference(const CandidateRun& run, int32_t* dots) {
@@ -111,12 +109,12 @@ BestCandidate best_baseline(const CandidateRun& run, int32_t* dots, float* score
 
 const std::vector<CorrelateKernel>& correlate_kernels() {
   static const std::vector<CorrelateKernel> kernels = [] {
-    std::vector<CorrelateKernel> k{
-        {"baseline", correlate_baseline, score_baseline, best_baseline, norms_baseline}};
+    std::vector<CorrelateKernel> k{{"baseline", correlate_baseline, score_baseline, best_baseline,
+                                    norms_baseline, make_pair_row}};
 #if PMESH_STEREO_X86_KERNELS
     __builtin_cpu_init();
     if (__builtin_cpu_supports("avx2"))
-      k.push_back({"avx2", correlate_avx2, score_avx2, best_avx2, norms_avx2});
+      k.push_back({"avx2", correlate_avx2, score_avx2, best_avx2, norms_avx2, pair_row_avx2});
 #endif
     return k;
   }();

@@ -86,12 +86,15 @@ struct NormRequest {
 };
 using NormsFn = void (*)(const NormRequest& request);
 
+using PairRowFn = void (*)(const uint8_t* g, int width, int32_t* out);  // make_pair_row
+
 struct CorrelateKernel {
   std::string_view name;  // "baseline", "avx2"
   CorrelateFn correlate;
   ScoreFn score;
   BestFn best;
   NormsFn norms;
+  PairRowFn pair_row;
 };
 
 // Every implementation this CPU can run, the baseline first and the fastest last.
@@ -114,5 +117,6 @@ void correlate_avx2(const CandidateRun& run, int32_t* dots);
 void score_avx2(const CandidateRun& run, int32_t* dots, float* scores);
 BestCandidate best_avx2(const CandidateRun& run, int32_t* dots, float* scores);
 void norms_avx2(const NormRequest& request);
+void pair_row_avx2(const uint8_t* g, int width, int32_t* out);
 
 }  // namespace pmesh::stereo::internal

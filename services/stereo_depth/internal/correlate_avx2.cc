@@ -119,6 +119,10 @@ BestCandidate best_avx2(const CandidateRun& run, int32_t* dots, float* scores) {
 
 namespace pmesh::stereo::internal {
 
+void pair_row_avx2(const uint8_t* g, int width, int32_t* out) {
+  pair_row_loop(g, width, out);
+}
+
 void norms_avx2(const NormRequest& q) {
   window_norm_rows(q.gray, q.gray_step, q.width, q.height, q.window, q.zero_mean, q.min_norm2,
                    q.inv_norm, q.inv_step, q.sums, q.sums_step, q.scratch, q.energy, q.row_begin,

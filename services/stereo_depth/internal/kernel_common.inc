@@ -2,6 +2,13 @@
 // each kernel's file, so that every instruction set gets its own (vectorised) copy and no copy is
 // shared between them. `CORRELATE` must name that file's correlate function.
 
+// Pair words of one image row: out[k] = g[k] | g[k + 1] << 16 for k < width (g[width] as 0).
+inline void pair_row_loop(const uint8_t* __restrict g, int width, int32_t* __restrict out) {
+  for (int k = 0; k + 1 < width; ++k)
+    out[k] = static_cast<int32_t>(g[k]) | (static_cast<int32_t>(g[k + 1]) << 16);
+  out[width - 1] = g[width - 1];
+}
+
 // The window's pair word i of row r; the last pair's high lane is the pixel right of the window.
 inline int32_t window_pair(const pmesh::stereo::internal::CandidateRun& run, int r, int i) {
   const int32_t w = run.window[static_cast<std::size_t>(r) * run.window_stride + 2 * i];

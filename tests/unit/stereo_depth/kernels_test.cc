@@ -72,6 +72,24 @@ TEST(MatcherKernels, BaselineIsFirstAndEveryKernelIsComplete) {
     EXPECT_NE(k.score, nullptr) << k.name;
     EXPECT_NE(k.best, nullptr) << k.name;
     EXPECT_NE(k.norms, nullptr) << k.name;
+    EXPECT_NE(k.pair_row, nullptr) << k.name;
+  }
+}
+
+TEST(MatcherKernels, EveryKernelGivesTheSamePairRows) {
+  for (int width : {1, 2, 7, 8, 9, 31, 640, 641}) {
+    cv::Mat row(1, width, CV_8U);
+    cv::RNG rng(width);
+    rng.fill(row, cv::RNG::UNIFORM, 0, 256);
+    for (const CorrelateKernel& k : correlate_kernels()) {
+      std::vector<int32_t> out(width + 1, -1);
+      k.pair_row(row.ptr<uint8_t>(), width, out.data());
+      for (int x = 0; x < width; ++x) {
+        const int32_t next = x + 1 < width ? row.at<uint8_t>(0, x + 1) : 0;
+        ASSERT_EQ(out[x], row.at<uint8_t>(0, x) | (next << 16)) << k.name << " " << x;
+      }
+      EXPECT_EQ(out[width], -1) << k.name << ": wrote past the row";
+    }
   }
 }
 
