@@ -24,8 +24,9 @@ int round_up8(int k) {
 // and, for zero-mean windows, each window's exact intensity sum.
 //
 // The rows are prepared lazily, in bands a little ahead of the rows being matched (ensure()), not
-// all at once: a band is written just before it is read, while it is still in the cache, instead
-// of the whole frame's 10 MB going out to memory and coming back.
+// all at once: a band is written just before it is read, while it is still in the cache. (On
+// this project's machines that measured no faster than preparing the whole frame first; rows
+// below the last one matched are never prepared at all.)
 struct WindowMatcher::Level {
   static constexpr int kAhead = 16;  // rows prepared past the one asked for
 

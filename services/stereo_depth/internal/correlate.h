@@ -14,7 +14,7 @@
 // There are several implementations of the same arithmetic: OpenCV's portable 128-bit intrinsics
 // (the baseline, any CPU) and, on x86-64, an AVX2 version built apart and chosen at run time when
 // the CPU has it. Both give the same numbers, bit for bit. (An AVX-512BW version was measured
-// slower than AVX2 here: its 64-byte loads straddle cache lines, and it was dropped.)
+// slower than AVX2 on this project's AMD EPYC machines and was dropped.)
 #pragma once
 
 #include <cstddef>
