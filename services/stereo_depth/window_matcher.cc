@@ -6,12 +6,13 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "services/stereo_depth/internal/correlate.h"
+#include "services/stereo_depth/internal/matcher_kernels.h"
 
 namespace pmesh::stereo {
 namespace {
 
-constexpr int kPad = 64;  // extra zero words right of each pair row (see internal/correlate.h)
+constexpr int kPad =
+    64;  // extra zero words right of each pair row (see internal/matcher_kernels.h)
 
 int round_up8(int k) {
   return (k + 7) & ~7;
@@ -19,7 +20,7 @@ int round_up8(int k) {
 
 }  // namespace
 
-// One image prepared for matching: its pixels as 16-bit pairs (see internal/correlate.h) in
+// One image prepared for matching: its pixels as 16-bit pairs (see internal/matcher_kernels.h) in
 // padded rows, the inverse norm of the window around every pixel (0 where the window is flat)
 // and, for zero-mean windows, each window's exact intensity sum.
 //
@@ -53,7 +54,7 @@ struct WindowMatcher::Level {
   float min_norm2() const { return zero_mean ? 0.25f * n * n : 1e-3f; }
 
   // A new frame: allocation only (once per image size); the rows come with ensure().
-  void begin(const cv::Mat& image, int window, bool zm, const internal::CorrelateKernel& kernel) {
+  void begin(const cv::Mat& image, int window, bool zm, const internal::MatcherKernels& kernel) {
     n = window;
     h = window / 2;
     pairs_per_row = (window + 1) / 2;
@@ -102,7 +103,7 @@ struct WindowMatcher::Level {
     norms_ready = norms_to;
   }
 
-  // Points `run` at the window around (x, y) (read in place, see internal/correlate.h); false
+  // Points `run` at the window around (x, y) (read in place, see internal/matcher_kernels.h); false
   // for a flat window.
   bool window_at(int x, int y, internal::CandidateRun& run) const {
     run.window_inv_norm = inv_norm.ptr<float>(y)[x];
@@ -161,7 +162,7 @@ struct WindowMatcher::CoarseCache {
 };
 
 WindowMatcher::WindowMatcher(MatcherOptions options)
-    : options_(options), kernel_(internal::chosen_correlate_kernel()), levels_(4), caches_(2) {
+    : options_(options), kernel_(internal::chosen_matcher_kernels()), levels_(4), caches_(2) {
   if (options_.window < 3 || options_.window % 2 == 0) {
     throw std::invalid_argument("matching window must be odd and at least 3");
   }

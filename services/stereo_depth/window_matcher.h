@@ -15,8 +15,8 @@
 //                   around its best few disparities at full resolution.
 // Speed: window norms and sums come from one pass of running sums per frame; the inner loop is an
 // exact 16-bit integer multiply-add over contiguous candidate positions of one image row, two
-// window columns per instruction, in the widest vectors the CPU has (internal/correlate.h), with
-// no copy or allocation per pixel.
+// window columns per instruction, in the widest vectors the CPU has (internal/matcher_kernels.h),
+// with no copy or allocation per pixel.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -26,7 +26,7 @@
 #include <optional>
 #include <vector>
 
-#include "services/stereo_depth/internal/correlate.h"
+#include "services/stereo_depth/internal/matcher_kernels.h"
 
 namespace pmesh::stereo {
 
@@ -83,7 +83,7 @@ class WindowMatcher {
 
   const MatcherOptions& options() const { return options_; }
 
-  // The correlation kernel in use ("baseline" or "avx2").
+  // The kernel set in use ("baseline" or "avx2").
   std::string_view kernel() const { return kernel_.name; }
 
  private:
@@ -102,7 +102,7 @@ class WindowMatcher {
                          bool forward, const int*& candidates, int& count);
 
   MatcherOptions options_;
-  const internal::CorrelateKernel& kernel_;
+  const internal::MatcherKernels& kernel_;
   std::vector<Level> levels_;        // [0] left, [1] right, [2] coarse left, [3] coarse right
   std::vector<CoarseCache> caches_;  // forward, reverse
   cv::Mat half_left_, half_right_;   // the coarse pair

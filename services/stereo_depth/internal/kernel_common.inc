@@ -1,4 +1,4 @@
-// The parts of a correlation kernel that are plain C++: included inside an anonymous namespace by
+// The parts of the matcher's kernels that are plain C++: included inside an anonymous namespace by
 // each kernel's file, so that every instruction set gets its own (vectorised) copy and no copy is
 // shared between them. `CORRELATE` must name that file's correlate function.
 

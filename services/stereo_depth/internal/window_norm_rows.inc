@@ -1,5 +1,5 @@
 // The body of internal::window_inverse_norms on plain pointers: included inside an anonymous
-// namespace by window_norms.cc (the baseline) and by correlate_avx2.cc, so that each instruction
+// namespace by window_norms.cc (the baseline) and by matcher_kernels_avx2.cc, so that each instruction
 // set gets its own vectorised copy and none is shared. See window_norms.h for what it computes.
 //
 // out[x] = sum of col[x - N / 2 .. x + N / 2] for x in [from, to): with N fixed at compile time

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "services/stereo_depth/internal/correlate.h"
+#include "services/stereo_depth/internal/matcher_kernels.h"
 
 namespace pmesh::stereo::internal {
 namespace {
@@ -39,7 +39,7 @@ void window_inverse_norms(const cv::Mat& gray, int n, bool zero_mean, float min_
   q.sums_step = sums != nullptr ? sums->step1() : 0;
   q.scratch = scratch.data();
   q.energy = energy.data();
-  chosen_correlate_kernel().norms(q);
+  chosen_matcher_kernels().norms(q);
 }
 
 }  // namespace pmesh::stereo::internal

@@ -1,8 +1,8 @@
 // Inverse norms of the N x N window around every pixel of an 8-bit image, in one pass: running
 // integer column sums of I and I^2 (exact), a sliding sum along the row, then 1 / sqrt of the
 // (zero-mean) energy in loops the compiler vectorises (for AVX2 too, when the CPU has it: see
-// internal/correlate.h). Pixels whose window does not fit, or whose energy is under `min_norm2`
-// (flat windows), get 0.
+// internal/matcher_kernels.h). Pixels whose window does not fit, or whose energy is under
+// `min_norm2` (flat windows), get 0.
 #pragma once
 
 #include <opencv2/core.hpp>

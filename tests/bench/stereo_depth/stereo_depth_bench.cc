@@ -18,7 +18,7 @@
 #include "services/stereo_depth/contour_extractor.h"
 #include "services/stereo_depth/disparity_accuracy.h"
 #include "services/stereo_depth/edge_detector.h"
-#include "services/stereo_depth/internal/correlate.h"
+#include "services/stereo_depth/internal/matcher_kernels.h"
 #include "services/stereo_depth/stereo_pipeline.h"
 #include "services/stereo_depth/synthetic_scene.h"
 
@@ -165,7 +165,7 @@ void BM_SpeedupOverStereoBM(benchmark::State& state) {
   state.counters["stereobm_ms"] = median(bm_ms);
   state.counters["pipeline_ms"] = median(pipeline_ms);
   state.counters["speedup"] = median(bm_ms) / median(pipeline_ms);
-  state.SetLabel(std::string("kernel ") + std::string(internal::chosen_correlate_kernel().name));
+  state.SetLabel(std::string("kernel ") + std::string(internal::chosen_matcher_kernels().name));
 }
 BENCHMARK(BM_SpeedupOverStereoBM)
     ->ArgName("mode")

@@ -1,4 +1,4 @@
-// The matcher's vector kernels (internal/correlate.h): every implementation this CPU can run
+// The matcher's vector kernels (internal/matcher_kernels.h): every implementation this CPU can run
 // gives the reference's integers and the same cosine, argmax and norm bits as the baseline.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "services/stereo_depth/internal/correlate.h"
+#include "services/stereo_depth/internal/matcher_kernels.h"
 
 namespace pmesh::stereo::internal {
 namespace {
@@ -64,10 +64,10 @@ CandidateRun run_at(const PairImage& im, int n, int x, int y, int j0, int count)
 }
 
 TEST(MatcherKernels, BaselineIsFirstAndEveryKernelIsComplete) {
-  const auto& all = correlate_kernels();
+  const auto& all = matcher_kernels();
   ASSERT_FALSE(all.empty());
   EXPECT_EQ(all.front().name, "baseline");
-  for (const CorrelateKernel& k : all) {
+  for (const MatcherKernels& k : all) {
     EXPECT_NE(k.correlate, nullptr) << k.name;
     EXPECT_NE(k.score, nullptr) << k.name;
     EXPECT_NE(k.best, nullptr) << k.name;
@@ -81,7 +81,7 @@ TEST(MatcherKernels, EveryKernelGivesTheSamePairRows) {
     cv::Mat row(1, width, CV_8U);
     cv::RNG rng(width);
     rng.fill(row, cv::RNG::UNIFORM, 0, 256);
-    for (const CorrelateKernel& k : correlate_kernels()) {
+    for (const MatcherKernels& k : matcher_kernels()) {
       std::vector<int32_t> out(width + 1, -1);
       k.pair_row(row.ptr<uint8_t>(), width, out.data());
       for (int x = 0; x < width; ++x) {
@@ -104,10 +104,10 @@ TEST(MatcherKernels, EveryKernelGivesTheReferenceDotsAndTheSameScores) {
       const int j0 = std::max(h, x - count);
       const CandidateRun run = run_at(im, n, x, y, j0, count);
       correlate_reference(run, want.data());
-      correlate_kernels().front().score(run, got.data(), base_scores.data());
+      matcher_kernels().front().score(run, got.data(), base_scores.data());
       const BestCandidate base_best =
-          correlate_kernels().front().best(run, got.data(), scores.data());
-      for (const CorrelateKernel& k : correlate_kernels()) {
+          matcher_kernels().front().best(run, got.data(), scores.data());
+      for (const MatcherKernels& k : matcher_kernels()) {
         std::fill(got.begin(), got.end(), -1);
         k.correlate(run, got.data());
         for (int i = 0; i < count; ++i)
@@ -156,7 +156,7 @@ TEST(MatcherKernels, BestIsTheFirstOfEqualMaxima) {
   const CandidateRun run = run_at(im, 5, 150, 10, 12, 120);  // candidates 12 .. 131
   std::vector<int32_t> dots(136);
   std::vector<float> scores(136 + 16);
-  for (const CorrelateKernel& k : correlate_kernels()) {
+  for (const MatcherKernels& k : matcher_kernels()) {
     const BestCandidate b = k.best(run, dots.data(), scores.data());
     EXPECT_EQ(b.k, 8) << k.name;  // position 20 is the first copy of the window at 150
     EXPECT_NEAR(b.score, 1.0f, 1e-6f) << k.name;
@@ -204,7 +204,7 @@ TEST(MatcherKernels, EveryKernelGivesTheSameNorms) {
         EXPECT_EQ(want_sums.at<int32_t>(p), static_cast<int32_t>(s));
       }
       EXPECT_EQ(want_inv.at<float>(0, 50), 0.0f);
-      for (const CorrelateKernel& k : correlate_kernels()) {
+      for (const MatcherKernels& k : matcher_kernels()) {
         cv::Mat inv(37, 101, CV_32F, cv::Scalar(-1)), sums(37, 101, CV_32S, cv::Scalar(-1));
         q.inv_norm = inv.ptr<float>();
         q.sums = sums.ptr<int32_t>();

@@ -1,5 +1,8 @@
-// The matcher's inner loop: the cosines of one window with the windows at a run of consecutive
-// positions of an image row. The dot products are exact integers, 16 bits x 16 bits -> 32 bits,
+// The window matcher's vector kernels, one set per instruction set: the inner loop (the cosines of
+// one window with the windows at a run of consecutive positions of an image row, and their best),
+// the per-frame window norms and the pair rows they read.
+//
+// The inner loop: The dot products are exact integers, 16 bits x 16 bits -> 32 bits,
 // two window columns per multiply-add (pmaddwd on x86-64, its NEON equivalent on ARM); the
 // cosine is formed from them with one rounding to float.
 //
@@ -88,7 +91,8 @@ using NormsFn = void (*)(const NormRequest& request);
 
 using PairRowFn = void (*)(const uint8_t* g, int width, int32_t* out);  // make_pair_row
 
-struct CorrelateKernel {
+// One instruction set's kernels.
+struct MatcherKernels {
   std::string_view name;  // "baseline", "avx2"
   CorrelateFn correlate;
   ScoreFn score;
@@ -98,11 +102,11 @@ struct CorrelateKernel {
 };
 
 // Every implementation this CPU can run, the baseline first and the fastest last.
-const std::vector<CorrelateKernel>& correlate_kernels();
+const std::vector<MatcherKernels>& matcher_kernels();
 
 // The fastest of them, or the one named by the environment variable PMESH_STEREO_KERNEL (for
 // comparisons and diagnosis). Throws std::invalid_argument when that names none of them.
-const CorrelateKernel& chosen_correlate_kernel();
+const MatcherKernels& chosen_matcher_kernels();
 
 // Straight from the definition, for tests: the dot products every kernel must give.
 void correlate_reference(const CandidateRun& run, int32_t* dots);

@@ -1,4 +1,4 @@
-#include "services/stereo_depth/internal/correlate.h"
+#include "services/stereo_depth/internal/matcher_kernels.h"
 
 #include <opencv2/core/hal/intrin.hpp>
 
@@ -107,10 +107,10 @@ BestCandidate best_baseline(const CandidateRun& run, int32_t* dots, float* score
   return best_from_scores(run.count, scores);
 }
 
-const std::vector<CorrelateKernel>& correlate_kernels() {
-  static const std::vector<CorrelateKernel> kernels = [] {
-    std::vector<CorrelateKernel> k{{"baseline", correlate_baseline, score_baseline, best_baseline,
-                                    norms_baseline, make_pair_row}};
+const std::vector<MatcherKernels>& matcher_kernels() {
+  static const std::vector<MatcherKernels> kernels = [] {
+    std::vector<MatcherKernels> k{{"baseline", correlate_baseline, score_baseline, best_baseline,
+                                   norms_baseline, make_pair_row}};
 #if PMESH_STEREO_X86_KERNELS
     __builtin_cpu_init();
     if (__builtin_cpu_supports("avx2"))
@@ -121,23 +121,23 @@ const std::vector<CorrelateKernel>& correlate_kernels() {
   return kernels;
 }
 
-const CorrelateKernel& chosen_correlate_kernel() {
-  static const CorrelateKernel* chosen = [] {
-    const std::vector<CorrelateKernel>& all = correlate_kernels();
+const MatcherKernels& chosen_matcher_kernels() {
+  static const MatcherKernels* chosen = [] {
+    const std::vector<MatcherKernels>& all = matcher_kernels();
     const char* wanted = std::getenv("PMESH_STEREO_KERNEL");
     if (wanted == nullptr || *wanted == '\0') return &all.back();
-    for (const CorrelateKernel& k : all) {
+    for (const MatcherKernels& k : all) {
       if (k.name == wanted) return &k;
     }
-    return static_cast<const CorrelateKernel*>(nullptr);
+    return static_cast<const MatcherKernels*>(nullptr);
   }();
   if (chosen == nullptr) {
     std::string names;
-    for (const CorrelateKernel& k : correlate_kernels())
+    for (const MatcherKernels& k : matcher_kernels())
       names += (names.empty() ? "" : ", ") + std::string(k.name);
     throw std::invalid_argument(
         "PMESH_STEREO_KERNEL=" + std::string(std::getenv("PMESH_STEREO_KERNEL")) +
-        " names no correlation kernel this CPU can run (" + names + ")");
+        " names no kernel set this CPU can run (" + names + ")");
   }
   return *chosen;
 }

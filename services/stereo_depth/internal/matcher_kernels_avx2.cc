@@ -1,10 +1,10 @@
-// The correlation kernel with 256-bit AVX2 vectors: eight candidate positions per multiply-add.
+// The matcher's kernels with 256-bit AVX2 vectors: eight candidate positions per multiply-add.
 // This file is compiled with -mavx2 and everything it defines for itself has internal linkage or
 // an AVX2-only name, so that no function compiled for AVX2 can be shared with code that runs on
 // older CPUs.
 #include <immintrin.h>
 
-#include "services/stereo_depth/internal/correlate.h"
+#include "services/stereo_depth/internal/matcher_kernels.h"
 
 namespace pmesh::stereo::internal {
 namespace {
