@@ -27,10 +27,11 @@ target_link_libraries(pmesh_stereo PUBLIC ${OpenCV_LIBS})
 # -fno-math-errno lets sqrt vectorise; it changes nothing else (the library never reads errno).
 target_compile_options(pmesh_stereo PRIVATE -O3 -fno-math-errno)
 # On x86-64 the matcher's kernels and the remap also exist for AVX2, in files compiled for AVX2
-# alone and called only when the CPU reports it (internal/matcher_kernels.cc, bilinear_remap.cc), so the
-# binaries still run on any x86-64.
+# alone and called only when the CPU reports it (internal/matcher_kernels.cc, bilinear_remap.cc),
+# so the binaries still run on any x86-64.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(pmesh_stereo PRIVATE internal/matcher_kernels_avx2.cc internal/bilinear_remap_avx2.cc)
+  target_sources(pmesh_stereo PRIVATE
+    internal/matcher_kernels_avx2.cc internal/bilinear_remap_avx2.cc)
   set_source_files_properties(internal/matcher_kernels_avx2.cc internal/bilinear_remap_avx2.cc
     PROPERTIES COMPILE_OPTIONS -mavx2)
   target_compile_definitions(pmesh_stereo PRIVATE PMESH_STEREO_X86_KERNELS=1)
