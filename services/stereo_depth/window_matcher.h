@@ -68,7 +68,9 @@ class WindowMatcher {
   WindowMatcher(const WindowMatcher&) = delete;
   WindowMatcher& operator=(const WindowMatcher&) = delete;
 
-  // Prepares a rectified gray pair (CV_8UC1, same size) for matching.
+  // Takes a rectified gray pair (CV_8UC1, same size) for matching. The matcher shares both
+  // images (no copy) and reads them while matching, as it prepares rows on demand: do not write
+  // into them until the frame's last match() or match_one().
   void set_images(const cv::Mat& left, const cv::Mat& right);
 
   // Matches every pixel of `pixels` (left image); appends the matches to `out` (cleared first).
