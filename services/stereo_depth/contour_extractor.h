@@ -18,7 +18,7 @@ struct ContourOptions {
   int opening_iterations = 1;  // the opening applied first
   int closing_repeats = 2;     // how many times the closing is applied after it
   // Hysteresis thresholds. The matcher's cost follows the number of contour pixels: 50/150 gives
-  // 30 % fewer of them than 40/120 on Aloe (so 3x StereoBM's speed instead of 2.7x) for 0.3
+  // 30 % fewer of them than 40/120 on Aloe (3.1-3.5x StereoBM's speed instead of 2.5-2.9x) for 0.4
   // points less within-1-px accuracy (97.3 % against 97.7 %); see the README.
   double canny_low = 50;
   double canny_high = 150;
