@@ -45,7 +45,8 @@ struct WindowMatcher::Level {
   std::vector<float> float_scratch;
   internal::NormsFn norms = nullptr;
   internal::PairRowFn pair_row = nullptr;
-  int pairs_ready = 0;  // rows [0, pairs_ready) of `pairs` hold this frame
+  internal::NormRequest norm_rows;  // this frame's norms; ensure() moves its row range on
+  int pairs_ready = 0;              // rows [0, pairs_ready) of `pairs` hold this frame
   int norms_ready = 0;  // rows [0, norms_ready) of `inv_norm` and `sums` hold this frame
 
   std::size_t stride() const { return pairs.step1(); }
@@ -73,6 +74,19 @@ struct WindowMatcher::Level {
     CV_Assert(inv_norm.isContinuous() && (!zero_mean || sums.isContinuous()));
     int_scratch.resize(static_cast<std::size_t>(4 * width));
     float_scratch.resize(static_cast<std::size_t>(width));
+    norm_rows.gray = gray.ptr<uint8_t>();
+    norm_rows.gray_step = gray.step1();
+    norm_rows.width = width;
+    norm_rows.height = height;
+    norm_rows.window = n;
+    norm_rows.zero_mean = zero_mean;
+    norm_rows.min_norm2 = min_norm2();
+    norm_rows.inv_norm = inv_norm.ptr<float>();
+    norm_rows.inv_step = inv_norm.step1();
+    norm_rows.sums = zero_mean ? sums.ptr<int32_t>() : nullptr;
+    norm_rows.sums_step = zero_mean ? sums.step1() : 0;
+    norm_rows.scratch = int_scratch.data();
+    norm_rows.energy = float_scratch.data();
     pairs_ready = norms_ready = 0;
   }
 
@@ -83,23 +97,9 @@ struct WindowMatcher::Level {
     const int pairs_to = std::min(height, norms_to + h);
     for (; pairs_ready < pairs_to; ++pairs_ready)
       pair_row(gray.ptr<uint8_t>(pairs_ready), width, pairs.ptr<int32_t>(pairs_ready));
-    internal::NormRequest q;
-    q.gray = gray.ptr<uint8_t>();
-    q.gray_step = gray.step1();
-    q.width = width;
-    q.height = height;
-    q.window = n;
-    q.zero_mean = zero_mean;
-    q.min_norm2 = min_norm2();
-    q.inv_norm = inv_norm.ptr<float>();
-    q.inv_step = inv_norm.step1();
-    q.sums = zero_mean ? sums.ptr<int32_t>() : nullptr;
-    q.sums_step = zero_mean ? sums.step1() : 0;
-    q.scratch = int_scratch.data();
-    q.energy = float_scratch.data();
-    q.row_begin = norms_ready;
-    q.row_end = norms_to;
-    norms(q);
+    norm_rows.row_begin = norms_ready;
+    norm_rows.row_end = norms_to;
+    norms(norm_rows);
     norms_ready = norms_to;
   }
 

@@ -45,13 +45,8 @@ void bilinear_remap_avx2(const uint8_t* padded, std::size_t step, const int32_t*
         _mm_packus_epi16(_mm256_castsi256_si128(words), _mm256_extracti128_si256(words, 1));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), bytes);
   }
-  for (; i < count; ++i) {
-    const uint8_t* p = padded + offsets[i];
-    const int ax = weights[i] & 31, ay = weights[i] >> 5;
-    const int top = p[0] * (32 - ax) + p[1] * ax;
-    const int bottom = p[step] * (32 - ax) + p[step + 1] * ax;
-    out[i] = static_cast<uint8_t>((top * (32 - ay) + bottom * ay + 512) >> 10);
-  }
+  // The last few pixels with the plain loop (the same arithmetic).
+  bilinear_remap_scalar(padded, step, offsets + i, weights + i, count - i, out + i);
 }
 
 }  // namespace pmesh::stereo::internal

@@ -67,7 +67,7 @@ struct BestCandidate {
 };
 using BestFn = BestCandidate (*)(const CandidateRun& run, int32_t* dots, float* scores);
 
-// The per-frame window norms of one image (internal/window_norms.h), on plain pointers.
+// The per-frame window norms of one image (internal/window_norm_rows.inc), on plain pointers.
 struct NormRequest {
   const uint8_t* gray = nullptr;
   std::size_t gray_step = 0;  // bytes per row

@@ -1,6 +1,10 @@
-// The body of internal::window_inverse_norms on plain pointers: included inside an anonymous
-// namespace by window_norms.cc (the baseline) and by matcher_kernels_avx2.cc, so that each instruction
-// set gets its own vectorised copy and none is shared. See window_norms.h for what it computes.
+// Inverse norms of the N x N window around every pixel of an 8-bit image: running integer column
+// sums of I and I^2 (exact), row box sums, then 1 / sqrt of the (zero-mean) energy, in loops the
+// compiler vectorises. Pixels whose window does not fit, or whose energy is under `min_norm2`
+// (flat windows), get 0; the window sums of I come out too (exact, for the zero-mean cosine).
+// Included inside an anonymous namespace by window_norms.cc (the baseline) and by
+// matcher_kernels_avx2.cc, so that each instruction set gets its own vectorised copy and none is
+// shared.
 //
 // out[x] = sum of col[x - N / 2 .. x + N / 2] for x in [from, to): with N fixed at compile time
 // the sum unrolls and the loop over x vectorises, instead of a running sum's serial chain.
