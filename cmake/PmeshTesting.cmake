@@ -2,8 +2,10 @@
 #
 # Integration tests talk over real DDS; each gets a DDS domain id of its own (in the environment
 # as PMESH_TEST_DOMAIN) so that `ctest -j2` can run them side by side without crosstalk.
-# Domain ids 0..9 are left to people running the demo by hand.
-set_property(GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN 10)
+# Domain ids 0..9 are left to people running the demo by hand. Two build trees running their
+# suites at the same time on one machine set different bases (-DPMESH_TEST_DOMAIN_BASE=...).
+set(PMESH_TEST_DOMAIN_BASE 10 CACHE STRING "DDS domain id of the first test executable")
+set_property(GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN ${PMESH_TEST_DOMAIN_BASE})
 
 function(_pmesh_add_gtest kind name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
@@ -15,7 +17,7 @@ function(_pmesh_add_gtest kind name)
   add_test(NAME ${name} COMMAND ${name})
   get_property(domain GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN)
   math(EXPR next "${domain} + 1")
-  if(next GREATER 230)
+  if(next GREATER 232)
     message(FATAL_ERROR "out of DDS domain ids for tests")
   endif()
   set_property(GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN ${next})

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "sim_ode/arcos_server/robot_port.h"
+#include "sim_ode/robot_port.h"
 #include "sim_ode/odometry.h"
 #include "sim_ode/pioneer3at.h"
 #include "sim_ode/sonar_ring.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "services/sip_bridge/arcos/p3at.h"
+#include "services/arcos/p3at.h"
 
 namespace pmesh::sim {
 

@@ -21,7 +21,7 @@ struct SonarPose {
   double heading = 0;   // radians
 };
 
-// ARCOS.md's table (ARIA p3at.p SonarUnit 0-7).
+// services/arcos/README.md's table (ARIA p3at.p SonarUnit 0-7).
 std::array<SonarPose, 8> p3at_front_sonar_poses();
 
 struct SonarConfig {

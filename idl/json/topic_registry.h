@@ -81,7 +81,7 @@ struct TopicEntry {
   // Throws JsonError naming the field that is wrong.
   std::function<std::unique_ptr<AnySample>(const nlohmann::ordered_json&)> from_json;
 
-  // The topic's profile (DESIGN.md's table) before any override.
+  // The topic's profile (the top-level README's table) before any override.
   QosSettings default_qos() const { return pmesh::default_qos(qos_kind, nominal_period); }
 };
 

@@ -1,4 +1,4 @@
-// The mesh's QoS profiles, defined in this one place (DESIGN.md, "QoS"), and the command-line
+// The mesh's QoS profiles, defined in this one place (the top-level README, "QoS"), and the command-line
 // overrides experiments use to change them.
 //
 //   kind            reliability   history      other

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "services/sip_bridge/arcos/command.h"
+#include "services/arcos/command.h"
 
 namespace pmesh::sip_bridge {
 

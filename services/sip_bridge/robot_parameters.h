@@ -1,12 +1,12 @@
 // RobotParameters: the robot-specific numbers the bridge needs to turn SIP units into SI units
 // and wheel speeds into VEL2 bytes, with the Pioneer 3-AT's values (ARIA's params/p3at.p and the
-// robot's specifications, see ARCOS.md) as defaults.
+// robot's specifications, see services/arcos/README.md) as defaults.
 #pragma once
 
 #include <array>
 #include <cstddef>
 
-#include "services/sip_bridge/arcos/p3at.h"
+#include "services/arcos/p3at.h"
 
 namespace pmesh::sip_bridge {
 

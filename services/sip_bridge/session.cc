@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 
-#include "services/sip_bridge/arcos/command.h"
-#include "services/sip_bridge/arcos/packet.h"
+#include "services/arcos/command.h"
+#include "services/arcos/packet.h"
 
 namespace pmesh::sip_bridge {
 namespace {
@@ -145,7 +145,7 @@ void Session::handle(const std::vector<uint8_t>& payload, Clock::time_point now)
   const uint8_t type = payload[0];
   if (state_ == SessionState::Syncing) {
     if (is_sip_type(type)) {
-      // The robot is still open from an earlier client (ARCOS.md, "Connecting").
+      // The robot is still open from an earlier client (services/arcos/README.md, "Connecting").
       ++stats_.left_open_recoveries;
       log("robot was left open (SIP while syncing): CLOSE and sync again");
       const auto close = arcos::command_payload(arcos::Cmd::Close);

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "services/sip_bridge/arcos/packet_parser.h"
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/packet_parser.h"
+#include "services/arcos/sip.h"
 #include "services/sip_bridge/byte_link.h"
 
 namespace pmesh::sip_bridge {

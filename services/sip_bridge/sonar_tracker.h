@@ -14,7 +14,7 @@
 #include <optional>
 #include <span>
 
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/sip.h"
 #include "services/sip_bridge/robot_parameters.h"
 
 namespace pmesh::sip_bridge {

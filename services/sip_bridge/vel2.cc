@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "services/sip_bridge/arcos/command.h"
+#include "services/arcos/command.h"
 
 namespace pmesh::sip_bridge {
 namespace {

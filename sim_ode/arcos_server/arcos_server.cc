@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "services/sip_bridge/arcos/command.h"
-#include "services/sip_bridge/arcos/packet.h"
-#include "services/sip_bridge/arcos/packet_parser.h"
+#include "services/arcos/command.h"
+#include "services/arcos/packet.h"
+#include "services/arcos/packet_parser.h"
 #include "sim_ode/arcos_server/internal/posix_io.h"
 #include "sim_ode/arcos_server/internal/sip_builder.h"
 

@@ -18,8 +18,8 @@
 #include <memory>
 #include <string>
 
-#include "services/sip_bridge/arcos/p3at.h"
-#include "sim_ode/arcos_server/robot_port.h"
+#include "services/arcos/p3at.h"
+#include "sim_ode/robot_port.h"
 
 namespace pmesh::sim {
 

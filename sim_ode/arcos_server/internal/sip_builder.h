@@ -3,10 +3,10 @@
 // heading in 4096ths of a turn, velocities in mm/s, the sonars that fired.
 #pragma once
 
-#include "services/sip_bridge/arcos/p3at.h"
-#include "services/sip_bridge/arcos/packet.h"
-#include "services/sip_bridge/arcos/sip.h"
-#include "sim_ode/arcos_server/robot_port.h"
+#include "services/arcos/p3at.h"
+#include "services/arcos/packet.h"
+#include "services/arcos/sip.h"
+#include "sim_ode/robot_port.h"
 
 namespace pmesh::sim::internal {
 

@@ -25,10 +25,10 @@
 
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
-#include "services/sip_bridge/arcos/command.h"
-#include "services/sip_bridge/arcos/packet.h"
-#include "services/sip_bridge/arcos/packet_parser.h"
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/command.h"
+#include "services/arcos/packet.h"
+#include "services/arcos/packet_parser.h"
+#include "services/arcos/sip.h"
 #include "services/sip_bridge/sip_bridge.h"
 #include "services/sip_bridge/tcp_link.h"
 

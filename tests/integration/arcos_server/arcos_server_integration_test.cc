@@ -9,9 +9,9 @@
 #include <string>
 #include <thread>
 
-#include "services/sip_bridge/arcos/command.h"
-#include "services/sip_bridge/arcos/packet.h"
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/command.h"
+#include "services/arcos/packet.h"
+#include "services/arcos/sip.h"
 #include "test_client.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_environment.h"

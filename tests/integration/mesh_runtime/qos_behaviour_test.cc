@@ -1,4 +1,4 @@
-// The mesh layer's QoS profiles behave as DESIGN.md's table says, over real DDS on loopback.
+// The mesh layer's QoS profiles behave as the top-level README's table says, over real DDS on loopback.
 #include <gtest/gtest.h>
 
 #include <chrono>

@@ -18,10 +18,10 @@
 
 #include "SimTruth.h"
 #include "idl/runtime/reader.h"
-#include "services/sip_bridge/arcos/command.h"
-#include "services/sip_bridge/arcos/packet.h"
-#include "services/sip_bridge/arcos/packet_parser.h"
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/command.h"
+#include "services/arcos/packet.h"
+#include "services/arcos/packet_parser.h"
+#include "services/arcos/sip.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_environment.h"
 

@@ -1,5 +1,5 @@
 // Command argument encoding and decoding against hand-computed payloads.
-#include "services/sip_bridge/arcos/command.h"
+#include "services/arcos/command.h"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
 // The stream parser: packets split anywhere, garbage, bad checksums, impossible counts,
 // truncated packets; every case counted and followed by a good packet that still comes through.
-#include "services/sip_bridge/arcos/packet_parser.h"
+#include "services/arcos/packet_parser.h"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "services/sip_bridge/arcos/packet.h"
+#include "services/arcos/packet.h"
 
 namespace pmesh::arcos {
 namespace {

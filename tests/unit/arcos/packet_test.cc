@@ -1,5 +1,5 @@
 // Framing and checksum against vectors computed by hand (each one's arithmetic is in its comment).
-#include "services/sip_bridge/arcos/packet.h"
+#include "services/arcos/packet.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // SIP encoding against a hand-written payload, round trips with and without the optional
 // trailing fields, truncated SIPs, and the SYNC2 reply.
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/sip.h"
 
 #include <gtest/gtest.h>
 

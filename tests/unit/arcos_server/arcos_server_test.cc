@@ -13,9 +13,9 @@
 #include <thread>
 
 #include "fake_robot_port.h"
-#include "services/sip_bridge/arcos/command.h"
-#include "services/sip_bridge/arcos/packet.h"
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/command.h"
+#include "services/arcos/packet.h"
+#include "services/arcos/sip.h"
 #include "test_client.h"
 
 namespace pmesh::sim {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sim_ode/arcos_server/robot_port.h"
+#include "sim_ode/robot_port.h"
 
 namespace pmesh::sim::testing {
 

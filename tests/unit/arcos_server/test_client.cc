@@ -11,7 +11,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "services/sip_bridge/arcos/packet.h"
+#include "services/arcos/packet.h"
 
 namespace pmesh::sim::testing {
 

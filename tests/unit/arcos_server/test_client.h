@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "services/sip_bridge/arcos/packet_parser.h"
+#include "services/arcos/packet_parser.h"
 
 namespace pmesh::sim::testing {
 

@@ -129,7 +129,7 @@ TEST(InputFusion, StaleForwardSonarsWithFreshStereoStillHaveAFront) {
 namespace pmesh::fuzzy {
 namespace {
 
-// The Pioneer 3-AT's front ring (ARCOS.md): x, y in metres, heading in degrees.
+// The Pioneer 3-AT's front ring (services/arcos/README.md): x, y in metres, heading in degrees.
 SonarSnapshot p3at_scan(std::array<double, 8> ranges) {
   constexpr double kPose[8][3] = {{0.147, 0.136, 90},   {0.193, 0.119, 50},   {0.227, 0.079, 30},
                                   {0.245, 0.027, 10},   {0.245, -0.027, -10}, {0.227, -0.079, -30},

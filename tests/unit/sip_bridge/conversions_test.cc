@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "services/sip_bridge/arcos/command.h"
+#include "services/arcos/command.h"
 #include "services/sip_bridge/odometry.h"
 #include "services/sip_bridge/sonar_tracker.h"
 #include "services/sip_bridge/vel2.h"

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "services/sip_bridge/arcos/command.h"
-#include "services/sip_bridge/arcos/packet.h"
-#include "services/sip_bridge/arcos/packet_parser.h"
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/command.h"
+#include "services/arcos/packet.h"
+#include "services/arcos/packet_parser.h"
+#include "services/arcos/sip.h"
 #include "services/sip_bridge/byte_link.h"
 
 namespace pmesh::sip_bridge::testing {

@@ -15,10 +15,10 @@
 #include <atomic>
 #include <thread>
 
-#include "services/sip_bridge/arcos/command.h"
-#include "services/sip_bridge/arcos/packet.h"
-#include "services/sip_bridge/arcos/packet_parser.h"
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/command.h"
+#include "services/arcos/packet.h"
+#include "services/arcos/packet_parser.h"
+#include "services/arcos/sip.h"
 #include "services/sip_bridge/serial_link.h"
 #include "services/sip_bridge/session.h"
 #include "services/sip_bridge/tcp_link.h"

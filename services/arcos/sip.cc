@@ -1,4 +1,4 @@
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/sip.h"
 
 #include <stdexcept>
 

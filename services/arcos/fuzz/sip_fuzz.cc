@@ -7,8 +7,8 @@
 #include <span>
 #include <string>
 
-#include "services/sip_bridge/arcos/command.h"
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/command.h"
+#include "services/arcos/sip.h"
 
 using namespace pmesh::arcos;
 

@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "the ARCOS fuzzers need clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
 endif()
-set(ARCOS ${PMESH_ROOT}/services/sip_bridge/arcos)
+set(ARCOS ${PMESH_ROOT}/services/arcos)
 set(FLAGS -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 # The codec once, instrumented, shared by both fuzzers.
 add_library(arcos_fuzz_codec OBJECT ${ARCOS}/packet.cc ${ARCOS}/packet_parser.cc ${ARCOS}/command.cc

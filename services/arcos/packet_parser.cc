@@ -1,8 +1,8 @@
-#include "services/sip_bridge/arcos/packet_parser.h"
+#include "services/arcos/packet_parser.h"
 
 #include <algorithm>
 
-#include "services/sip_bridge/arcos/packet.h"
+#include "services/arcos/packet.h"
 
 namespace pmesh::arcos {
 

@@ -9,10 +9,10 @@
 #include <span>
 #include <vector>
 
-#include "services/sip_bridge/arcos/command.h"
-#include "services/sip_bridge/arcos/packet.h"
-#include "services/sip_bridge/arcos/packet_parser.h"
-#include "services/sip_bridge/arcos/sip.h"
+#include "services/arcos/command.h"
+#include "services/arcos/packet.h"
+#include "services/arcos/packet_parser.h"
+#include "services/arcos/sip.h"
 
 using namespace pmesh::arcos;
 

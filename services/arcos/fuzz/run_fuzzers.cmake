@@ -7,7 +7,7 @@ foreach(var PMESH_ROOT WORK CLANGXX RUNS)
     message(FATAL_ERROR "run_fuzzers.cmake needs -D${var}=...")
   endif()
 endforeach()
-set(FUZZ ${PMESH_ROOT}/services/sip_bridge/arcos/fuzz)
+set(FUZZ ${PMESH_ROOT}/services/arcos/fuzz)
 
 execute_process(
   COMMAND ${CMAKE_COMMAND} -S ${FUZZ}/standalone -B ${WORK}/build -DCMAKE_CXX_COMPILER=${CLANGXX}

@@ -1,4 +1,4 @@
-#include "services/sip_bridge/arcos/command.h"
+#include "services/arcos/command.h"
 
 #include <algorithm>
 #include <cstdlib>

@@ -7,8 +7,8 @@
 option(PMESH_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 set(PMESH_FUZZ_RUNS 100000 CACHE STRING "Inputs per fuzzer in the arcos_fuzz test")
 
-# The source tree these files sit in (services/sip_bridge/arcos/fuzz is four levels down).
-get_filename_component(_pmesh_fuzz_root ${CMAKE_CURRENT_SOURCE_DIR}/../../../.. REALPATH)
+# The source tree these files sit in (services/arcos/fuzz is three levels down).
+get_filename_component(_pmesh_fuzz_root ${CMAKE_CURRENT_SOURCE_DIR}/../../.. REALPATH)
 
 if(PMESH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

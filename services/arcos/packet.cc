@@ -1,4 +1,4 @@
-#include "services/sip_bridge/arcos/packet.h"
+#include "services/arcos/packet.h"
 
 #include <stdexcept>
 #include <string>

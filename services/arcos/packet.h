@@ -1,5 +1,5 @@
 // ARCOS/SIP framing: 0xFA 0xFB, a byte count N, then N bytes (payload, then a 2-byte checksum
-// sent high byte first). N = payload length + 2. See ../../../../shared/ARCOS.md, "Framing".
+// sent high byte first). N = payload length + 2. See services/arcos/README.md, "Framing".
 #pragma once
 
 #include <cstddef>
