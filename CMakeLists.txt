@@ -20,6 +20,8 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PmeshCompilerOptions)
 include(PmeshDependencies)
 include(PmeshTesting)
+include(PmeshModules)
+include(PmeshInstall)
 
 enable_testing()
 
@@ -28,3 +30,5 @@ add_subdirectory(services)
 add_subdirectory(sim_ode)
 add_subdirectory(dashboard)
 add_subdirectory(tests)
+
+pmesh_check_module_graph()

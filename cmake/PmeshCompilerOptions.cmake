@@ -1,9 +1,14 @@
 # Warnings, and the sanitizer builds the tests can run under.
 #
 #   -DPMESH_SANITIZE=address,undefined   build everything with ASan and UBSan
-#   -DPMESH_WERROR=ON                    treat warnings as errors
+#   -DPMESH_WERROR=ON                    treat warnings as errors (the default when the
+#                                        environment says PMESH_WERROR=ON, as .ci/run does)
 set(PMESH_SANITIZE "" CACHE STRING "Comma-separated sanitizers to build with (address, undefined, thread)")
-option(PMESH_WERROR "Treat compiler warnings as errors" OFF)
+set(_pmesh_werror_default OFF)
+if("$ENV{PMESH_WERROR}" STREQUAL "ON")
+  set(_pmesh_werror_default ON)
+endif()
+option(PMESH_WERROR "Treat compiler warnings as errors" ${_pmesh_werror_default})
 
 # Warnings apply to our C++ only; the C that idlc generates is Cyclone's, compiled as it comes.
 add_compile_options(

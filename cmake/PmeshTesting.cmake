@@ -41,6 +41,17 @@ function(pmesh_add_integration_test name)
   target_link_libraries(${name} PRIVATE pmesh_test_support)
 endfunction()
 
+# The code's format, checked like a test so that CI refuses what clang-format would change.
+find_program(PMESH_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(PMESH_CLANG_FORMAT)
+  add_test(NAME format_check
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${PMESH_CLANG_FORMAT}
+                   -DSOURCE_ROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_format.cmake)
+  set_tests_properties(format_check PROPERTIES LABELS "unit;format" TIMEOUT 300)
+else()
+  message(STATUS "clang-format not found: the format_check test is not registered")
+endif()
+
 # Adds every immediate subfolder of the current folder that has a CMakeLists.txt, so that a new
 # module (or its tests) joins the build without editing a shared list.
 function(pmesh_add_present_subdirectories)

@@ -23,11 +23,14 @@ add_library(pmesh_dashboard_core
   widgets/stereo_panel.cc
   widgets/topic_health_table.cc
   widgets/wheel_bars.cc)
-target_include_directories(pmesh_dashboard_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pmesh_dashboard_core PUBLIC pmesh_types)
+pmesh_export_headers(pmesh_dashboard_core HEADERS robot_view.h screen.h widget.h)
 
 add_library(pmesh_dashboard_dds mesh_adapter.cc)
 target_link_libraries(pmesh_dashboard_dds PUBLIC pmesh_dashboard_core pmesh_runtime)
+pmesh_export_headers(pmesh_dashboard_dds)
 
 add_executable(pioneer-dashboard main.cc ncurses_screen.cc)
 target_link_libraries(pioneer-dashboard PRIVATE pmesh_dashboard_dds pmesh_service pmesh_curses)
+pmesh_export_headers(pioneer-dashboard)
+pmesh_install_programs(pioneer-dashboard)

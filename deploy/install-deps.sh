@@ -9,6 +9,8 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   cmake g++ pkg-config ninja-build git
+  # the code's format is checked by a test (.clang-format at the root)
+  clang-format
   # DDS: Cyclone's C API, idlc, ddsperf
   cyclonedds-dev cyclonedds-tools
   # vision, maths, physics, terminal UI, fuzzy logic

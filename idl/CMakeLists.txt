@@ -35,15 +35,21 @@ add_library(pmesh_runtime
   runtime/endpoint_status.cc
   runtime/participant.cc
   runtime/qos_profile.cc)
-target_include_directories(pmesh_runtime PUBLIC ${PROJECT_SOURCE_DIR} ${PMESH_GENERATED_DIR})
+target_include_directories(pmesh_runtime PRIVATE ${PMESH_GENERATED_DIR})
+pmesh_export_headers(pmesh_runtime HEADERS runtime/entity.h runtime/enum_names.h runtime/idl_fields.h runtime/loaned_samples.h
+                     runtime/owned_sample.h runtime/reader.h runtime/topic.h runtime/topic_traits.h
+                     runtime/writer.h)
 target_link_libraries(pmesh_runtime PUBLIC pmesh_types CycloneDDS::ddsc Threads::Threads)
 
 add_library(pmesh_service
   service/common_options.cc
+  service/data_files.cc
   service/heartbeat.cc
   service/logging.cc
   service/service_context.cc
   service/shutdown_signal.cc)
 target_link_libraries(pmesh_service PUBLIC pmesh_runtime CLI11::CLI11 spdlog::spdlog)
+target_include_directories(pmesh_service PRIVATE ${PMESH_GENERATED_DIR})
+pmesh_export_headers(pmesh_service)
 
 pmesh_add_present_subdirectories()

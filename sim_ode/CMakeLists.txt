@@ -17,16 +17,19 @@ add_library(pmesh_sim_core
   velocity_controller.cc
   world.cc
   world_loader.cc)
-target_include_directories(pmesh_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE PRIVATE yaml-cpp::yaml-cpp ${OpenCV_LIBS})
+target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE pmesh_arcos PRIVATE yaml-cpp::yaml-cpp ${OpenCV_LIBS})
+pmesh_export_headers(pmesh_sim_core HEADERS robot_port.h world_spec.h CORE)
 
 # The DDS adapter for the truth: the only part of the simulator that knows about DDS.
 add_library(pmesh_sim_truth sim_truth_publisher.cc)
 target_link_libraries(pmesh_sim_truth PUBLIC pmesh_sim_core pmesh_runtime)
+pmesh_export_headers(pmesh_sim_truth)
 
 add_library(pmesh_sim_runner sim_clock.cc sim_runner.cc)
 target_link_libraries(pmesh_sim_runner PUBLIC pmesh_sim_core pmesh_arcos_server spdlog::spdlog)
+pmesh_export_headers(pmesh_sim_runner)
 
 add_executable(pioneer-sim main.cc)
-target_compile_definitions(pioneer-sim PRIVATE PMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(pioneer-sim PRIVATE pmesh_sim_runner pmesh_sim_truth pmesh_service CLI11::CLI11)
+pmesh_export_headers(pioneer-sim)
+pmesh_install_programs(pioneer-sim)

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "idl/service/data_files.h"
 #include "idl/service/service_context.h"
 #include "sim_ode/arcos_server/arcos_server.h"
 #include "sim_ode/sim_runner.h"
@@ -19,16 +20,10 @@
 
 namespace {
 
-// A world path as given (absolute, or relative to the working directory), else relative to the
-// source tree this program was built from.
+// A world path as given (absolute, or relative to the working directory), else a world of that
+// name shipped with the program (share/pioneer-mesh/worlds).
 std::string resolve_world(const std::string& path) {
-  namespace fs = std::filesystem;
-  if (fs::exists(path)) return path;
-  const fs::path in_source = fs::path(PMESH_SOURCE_DIR) / path;
-  if (!fs::path(path).is_absolute() && fs::exists(in_source)) return in_source.string();
-  throw std::runtime_error("world file " + path +
-                           " not found (looked in the working directory and in " +
-                           std::string(PMESH_SOURCE_DIR) + ")");
+  return pmesh::resolve_data_file(path, "worlds", "--world").string();
 }
 
 pmesh::sim::Pose2D parse_pose(const std::string& text) {
@@ -48,7 +43,7 @@ pmesh::sim::Pose2D parse_pose(const std::string& text) {
 int main(int argc, char** argv) {
   pmesh::CommonOptions common;
   common.robot = "pioneer";
-  std::string world = "sim_ode/worlds/corridor.yaml";
+  std::string world = "corridor.yaml";
   std::string speed = "1";
   double duration = 0;
   uint64_t seed = 1;
@@ -64,7 +59,8 @@ int main(int argc, char** argv) {
       "pioneer-sim: ODE Pioneer 3-AT simulator serving ARCOS on TCP (like MobileSim), "
       "publishing SimTruth on DDS. There is no GUI: it always runs headless."};
   pmesh::add_common_options(app, common, "pioneer-sim");
-  app.add_option("--world", world, "world YAML file (relative paths also tried in the source tree)")
+  app.add_option("--world", world,
+                 "world YAML file (a name alone is looked up in the shipped worlds)")
       ->capture_default_str();
   app.add_option("--speed", speed,
                  "simulated seconds per wall second: a number (1 = real time) or 'max'")

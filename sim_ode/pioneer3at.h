@@ -14,7 +14,8 @@
 namespace pmesh::sim {
 
 struct Pioneer3atParams {
-  // Published P3-AT figures (services/arcos/README.md): body 508 x 497 x 277 mm, 215 mm wheels, about 12 kg.
+  // Published P3-AT figures (services/arcos/README.md): body 508 x 497 x 277 mm, 215 mm wheels,
+  // about 12 kg.
   double body_length = 0.508;
   double body_width = 0.497;
   double body_height = 0.277;

@@ -9,9 +9,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "sim_ode/robot_port.h"
 #include "sim_ode/odometry.h"
 #include "sim_ode/pioneer3at.h"
+#include "sim_ode/robot_port.h"
 #include "sim_ode/sonar_ring.h"
 #include "sim_ode/trajectory_recorder.h"
 #include "sim_ode/truth_monitor.h"

@@ -4,3 +4,5 @@ add_library(pmesh_json
   topic_json.cc
   topic_registry.cc)
 target_link_libraries(pmesh_json PUBLIC pmesh_runtime nlohmann_json::nlohmann_json)
+pmesh_export_headers(pmesh_json HEADERS fields.h json_error.h internal/decoder.h internal/encoder.h
+                     internal/field_kinds.h)

@@ -22,52 +22,14 @@
 #include "StereoObstacle.h"
 #include "WheelCommand.h"
 #include "common.h"
+#include "idl/runtime/enum_names.h"
 
 namespace pmesh::json {
 
-// ---- enums: every value with its IDL name ---------------------------------------------------
+// ---- enums: their IDL names are in idl/runtime/enum_names.h ------------------------------
 
-template <typename E>
-struct EnumName {
-  E value;
-  std::string_view name;
-};
-
-#define PMESH_ENUM_VALUE(name) \
-  { pmesh_##name, #name }
-
-inline constexpr EnumName<pmesh_InputSource> kInputSourceNames[] = {
-    PMESH_ENUM_VALUE(SOURCE_NONE), PMESH_ENUM_VALUE(SOURCE_SONAR), PMESH_ENUM_VALUE(SOURCE_STEREO)};
-inline constexpr EnumName<pmesh_ControllerMode> kControllerModeNames[] = {
-    PMESH_ENUM_VALUE(MODE_NORMAL), PMESH_ENUM_VALUE(MODE_DEGRADED), PMESH_ENUM_VALUE(MODE_STOPPED),
-    PMESH_ENUM_VALUE(MODE_EMERGENCY)};
-inline constexpr EnumName<pmesh_LinkStatus> kLinkStatusNames[] = {
-    PMESH_ENUM_VALUE(LINK_DISCONNECTED), PMESH_ENUM_VALUE(LINK_CONNECTING),
-    PMESH_ENUM_VALUE(LINK_CONNECTED), PMESH_ENUM_VALUE(LINK_RECONNECTING)};
-inline constexpr EnumName<pmesh_ServiceState> kServiceStateNames[] = {
-    PMESH_ENUM_VALUE(SERVICE_STARTING), PMESH_ENUM_VALUE(SERVICE_RUNNING),
-    PMESH_ENUM_VALUE(SERVICE_DEGRADED), PMESH_ENUM_VALUE(SERVICE_STOPPING),
-    PMESH_ENUM_VALUE(SERVICE_STOPPED)};
-inline constexpr EnumName<pmesh_PixelEncoding> kPixelEncodingNames[] = {PMESH_ENUM_VALUE(MONO8),
-                                                                        PMESH_ENUM_VALUE(BGR8)};
-
-#undef PMESH_ENUM_VALUE
-
-constexpr std::span<const EnumName<pmesh_InputSource>> enum_names(pmesh_InputSource) {
-  return kInputSourceNames;
-}
-constexpr std::span<const EnumName<pmesh_ControllerMode>> enum_names(pmesh_ControllerMode) {
-  return kControllerModeNames;
-}
-constexpr std::span<const EnumName<pmesh_LinkStatus>> enum_names(pmesh_LinkStatus) {
-  return kLinkStatusNames;
-}
-constexpr std::span<const EnumName<pmesh_ServiceState>> enum_names(pmesh_ServiceState) {
-  return kServiceStateNames;
-}
-constexpr std::span<const EnumName<pmesh_PixelEncoding>> enum_names(pmesh_PixelEncoding) {
-  return kPixelEncodingNames;
-}
+using pmesh::enum_names;
+using pmesh::EnumName;
 
 // ---- nested structs -------------------------------------------------------------------------
 

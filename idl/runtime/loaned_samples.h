@@ -1,6 +1,8 @@
 // LoanedSamples<T>: samples taken from a reader, lent by Cyclone without copying and returned
 // when this object dies. Iterate it for (data, info) pairs; samples that only announce a
-// disposed or unregistered instance have no valid data and are skipped by the iterator.
+// disposed or unregistered instance have no valid data and are skipped by the iterator. A take
+// that Cyclone refuses (a deleted reader, a bad handle) throws DdsError: "nothing to take" and
+// "could not take" must never look alike.
 #pragma once
 
 #include <dds/dds.h>
@@ -8,6 +10,8 @@
 #include <array>
 #include <cstddef>
 #include <utility>
+
+#include "idl/runtime/dds_error.h"
 
 namespace pmesh {
 
@@ -22,12 +26,13 @@ class LoanedSamples {
   };
 
   LoanedSamples() = default;
-  // Takes up to kMaxSamples from `reader` without waiting.
+  // Takes up to kMaxSamples from `reader` without waiting; throws DdsError when the take fails.
   explicit LoanedSamples(dds_entity_t reader) : reader_(reader) {
     buffers_.fill(nullptr);
     const dds_return_t n =
-        dds_take(reader, buffers_.data(), infos_.data(), kMaxSamples, kMaxSamples);
-    count_ = n > 0 ? static_cast<std::size_t>(n) : 0;
+        check_dds(dds_take(reader, buffers_.data(), infos_.data(), kMaxSamples, kMaxSamples),
+                  "taking samples");
+    count_ = static_cast<std::size_t>(n);
   }
   ~LoanedSamples() { release(); }
   LoanedSamples(const LoanedSamples&) = delete;

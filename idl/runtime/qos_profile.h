@@ -1,5 +1,5 @@
-// The mesh's QoS profiles, defined in this one place (the top-level README, "QoS"), and the command-line
-// overrides experiments use to change them.
+// The mesh's QoS profiles, defined in this one place (the top-level README, "QoS"), and the
+// command-line overrides experiments use to change them.
 //
 //   kind            reliability   history      other
 //   sensor data     best effort   keep last 1  deadline a little over the sensor period

@@ -2,7 +2,8 @@
 //
 // write() stamps what every mesh sample carries: the writer's own sequence number (1, 2, ...),
 // the source timestamp when the caller left it 0, and the participant's robot name when the
-// caller left it empty. write_raw() sends the sample exactly as given (tools, tests).
+// caller left it empty. It stamps a shallow copy, so the caller's sample stays as it was (and may
+// be const); the stamp written comes back. write_raw() sends the sample exactly as given.
 #pragma once
 
 #include <atomic>
@@ -18,6 +19,12 @@
 
 namespace pmesh {
 
+// What write() put on a sample.
+struct WriteStamp {
+  uint64_t seq = 0;
+  int64_t stamp_ns = 0;
+};
+
 template <MeshSample T>
 class Writer {
  public:
@@ -29,12 +36,15 @@ class Writer {
                   "creating writer for " + std::string(Topic<T>::name())));
   }
 
-  // Stamps seq (always), stamp_ns (when 0) and robot (when empty), then publishes.
-  void write(T& sample) {
-    sample.seq = next_seq_.fetch_add(1) + 1;
-    if (sample.stamp_ns == 0) sample.stamp_ns = now_ns();
-    if (sample.robot[0] == '\0') set_text(sample.robot, topic_.participant().robot());
-    write_raw(sample);
+  // Publishes `sample` with seq (always), stamp_ns (when 0) and robot (when empty) filled in.
+  // The copy is shallow: sequences still point at the caller's buffers while DDS serialises.
+  WriteStamp write(const T& sample) {
+    T stamped = sample;
+    stamped.seq = next_seq_.fetch_add(1) + 1;
+    if (stamped.stamp_ns == 0) stamped.stamp_ns = now_ns();
+    if (stamped.robot[0] == '\0') set_text(stamped.robot, topic_.participant().robot());
+    write_raw(stamped);
+    return {stamped.seq, stamped.stamp_ns};
   }
 
   // Publishes the sample as it is.

@@ -13,7 +13,8 @@
 
 namespace pmesh::arcos {
 
-// Command numbers used by the mesh, and those ARIA-based clients send besides (services/arcos/README.md).
+// Command numbers used by the mesh, and those ARIA-based clients send besides
+// (services/arcos/README.md).
 enum class Cmd : uint8_t {
   Pulse = 0,
   Open = 1,

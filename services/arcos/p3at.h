@@ -1,6 +1,6 @@
-// The Pioneer 3-AT's protocol-facing facts (ARIA's params/p3at.p and services/arcos/README.md), defined once for
-// both ends of the link: the bridge converts with them, the simulator's robot and ARCOS server
-// are built from them.
+// The Pioneer 3-AT's protocol-facing facts (ARIA's params/p3at.p and services/arcos/README.md),
+// defined once for both ends of the link: the bridge converts with them, the simulator's robot and
+// ARCOS server are built from them.
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
 // The standard SIP (server information packet), type 0x32 when stopped, 0x33 when moving, in
-// robot units, exactly as on the wire (services/arcos/README.md, "The standard SIP"). Conversion to SI is the
-// bridge's business, not the codec's.
+// robot units, exactly as on the wire (services/arcos/README.md, "The standard SIP"). Conversion to
+// SI is the bridge's business, not the codec's.
 #pragma once
 
 #include <cstddef>

@@ -75,10 +75,10 @@ class Publisher {
     command.left_mps = static_cast<float>(d.left_mps);
     command.right_mps = static_cast<float>(d.right_mps);
     set_text(command.source, kSource);
-    command_.write(command);
+    const WriteStamp written = command_.write(command);
 
     pmesh_ControllerTrace trace{};
-    trace.stamp_ns = command.stamp_ns;
+    trace.stamp_ns = written.stamp_ns;
     trace.sonar_seq = d.sonar_seq;
     trace.stereo_seq = d.stereo_seq;
     trace.left_front_m = static_cast<float>(d.inputs.left_front.value_m);

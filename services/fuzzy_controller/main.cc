@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "idl/service/common_options.h"
+#include "idl/service/data_files.h"
 #include "idl/service/service_context.h"
 #include "services/fuzzy_controller/controller_service.h"
 #include "services/fuzzy_controller/evaluation_report.h"
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
   auto& fusion = config.controller.fusion;
   auto& safety = config.controller.safety;
   auto& hold = config.controller.turn_hold;
-  std::string rules = PMESH_FUZZY_DEFAULT_RULES;
+  std::string rules = "pioneer_avoid.fll";
   std::vector<double> eval;
   std::string preferred = "left";
   bool no_stereo = false;
@@ -49,8 +50,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "fuzzy-controller: fuzzy obstacle avoidance from sonar and stereo distances to wheel speeds"};
   pmesh::add_common_options(app, common, "fuzzy-controller");
-  app.add_option("--rules", rules, "FLL rule base")
-      ->check(CLI::ExistingFile)
+  app.add_option("--rules", rules,
+                 "FLL rule base (a name alone is looked up in the shipped rule bases)")
       ->capture_default_str();
   app.add_option("--eval", eval,
                  "evaluate the rule base for LEFT RIGHT FRONT (metres) and exit, without DDS")
@@ -105,6 +106,12 @@ int main(int argc, char** argv) {
   app.add_flag("--no-turn-hold", no_turn_hold,
                "do not hold the turn when the rules cancel out with the front blocked");
   CLI11_PARSE(app, argc, argv);
+  try {
+    rules = pmesh::resolve_data_file(rules, "rules", "--rules").string();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fuzzy-controller: %s\n", e.what());
+    return 2;
+  }
 
   if (!eval.empty()) return evaluate(rules, eval);
 

@@ -1,25 +1,26 @@
-# services/sip_bridge: the ARCOS/SIP client between the robot (or simulator) and the mesh.
-#   arcos/   the ARCOS codec library (pmesh_arcos), shared with sim_ode's ARCOS server
-pmesh_add_present_subdirectories()
+# services/sip_bridge: the ARCOS/SIP client between the robot (or simulator) and the mesh; the
+# protocol itself is the peer library services/arcos (pmesh_arcos).
 
 # The bridge's functional core: links, session, conversions, command gate. No DDS calls (it uses
 # the topic types' plain C structs only).
 add_library(pmesh_sip_bridge_core STATIC
   bridge_core.cc
   command_gate.cc
-  internal/fd_io.cc
   odometry.cc
   serial_link.cc
   session.cc
   sonar_tracker.cc
   tcp_link.cc
   vel2.cc)
-target_include_directories(pmesh_sip_bridge_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pmesh_sip_bridge_core PUBLIC pmesh_arcos pmesh_types)
+target_link_libraries(pmesh_sip_bridge_core PUBLIC pmesh_arcos pmesh_posix pmesh_types)
+pmesh_export_headers(pmesh_sip_bridge_core HEADERS byte_link.h robot_parameters.h)
 
 # The DDS adapter.
 add_library(pmesh_sip_bridge STATIC sip_bridge.cc)
 target_link_libraries(pmesh_sip_bridge PUBLIC pmesh_sip_bridge_core pmesh_service)
+pmesh_export_headers(pmesh_sip_bridge)
 
 add_executable(sip-bridge main.cc)
 target_link_libraries(sip-bridge PRIVATE pmesh_sip_bridge)
+pmesh_export_headers(sip-bridge)
+pmesh_install_programs(sip-bridge)

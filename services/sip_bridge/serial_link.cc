@@ -9,7 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "services/sip_bridge/internal/fd_io.h"
+#include "idl/posix/fd_io.h"
 
 namespace pmesh::sip_bridge {
 namespace {
@@ -58,12 +58,11 @@ std::string SerialLink::describe() const {
 
 bool SerialLink::open(std::chrono::milliseconds, std::string& error) {
   close();
-  const int fd = ::open(device_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) {
+  fd_.reset(::open(device_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC));
+  if (!fd_.valid()) {
     error = describe() + ": open: " + std::strerror(errno);
     return false;
   }
-  fd_ = fd;
   if (!apply_baud(error)) {
     close();
     return false;
@@ -73,7 +72,7 @@ bool SerialLink::open(std::chrono::milliseconds, std::string& error) {
 
 bool SerialLink::apply_baud(std::string& error) {
   termios tio{};
-  if (::tcgetattr(fd_, &tio) != 0) {
+  if (::tcgetattr(fd_.get(), &tio) != 0) {
     error = describe() + ": not a terminal: " + std::strerror(errno);
     return false;
   }
@@ -86,18 +85,18 @@ bool SerialLink::apply_baud(std::string& error) {
   tio.c_cc[VTIME] = 0;
   ::cfsetispeed(&tio, speed_of(baud()));
   ::cfsetospeed(&tio, speed_of(baud()));
-  if (::tcsetattr(fd_, TCSANOW, &tio) != 0) {
+  if (::tcsetattr(fd_.get(), TCSANOW, &tio) != 0) {
     error = describe() + ": tcsetattr: " + std::strerror(errno);
     return false;
   }
-  ::tcflush(fd_, TCIOFLUSH);
+  ::tcflush(fd_.get(), TCIOFLUSH);
   return true;
 }
 
 bool SerialLink::try_next_setting() {
   rate_index_ = (rate_index_ + 1) % rates_.size();
   if (rate_index_ == 0) return false;  // tried them all; start again from the configured rate
-  if (fd_ >= 0) {
+  if (fd_.valid()) {
     std::string error;
     if (!apply_baud(error)) return false;
   }
@@ -105,25 +104,31 @@ bool SerialLink::try_next_setting() {
 }
 
 void SerialLink::close() {
-  if (fd_ >= 0) ::close(fd_);
-  fd_ = -1;
+  fd_.reset();
 }
 
 long SerialLink::read_some(std::span<uint8_t> buffer, std::string& error) {
-  if (fd_ < 0) {
+  if (!fd_.valid()) {
     error = describe() + ": not open";
     return -1;
   }
-  return internal::read_available(fd_, buffer, false, describe(), error);
+  const posix::IoResult r = posix::read_some(fd_.get(), buffer, posix::ZeroRead::NothingYet);
+  if (r.broken()) {
+    error = describe() + ": " + r.error;
+    return -1;
+  }
+  return static_cast<long>(r.bytes);
 }
 
 bool SerialLink::write_all(std::span<const uint8_t> bytes, std::string& error) {
-  if (fd_ < 0) {
+  if (!fd_.valid()) {
     error = describe() + ": not open";
     return false;
   }
   // A packet is at most ~200 bytes: well under a second even at 9600 baud.
-  return internal::write_fully(fd_, bytes, 1000, false, describe(), error);
+  const posix::IoResult r = posix::write_fully(fd_.get(), bytes, 1000, posix::Channel::Other);
+  if (!r.ok()) error = describe() + ": " + r.error;
+  return r.ok();
 }
 
 }  // namespace pmesh::sip_bridge

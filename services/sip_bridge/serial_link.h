@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "idl/posix/unique_fd.h"
 #include "services/sip_bridge/byte_link.h"
 
 namespace pmesh::sip_bridge {
@@ -24,10 +25,10 @@ class SerialLink : public ByteLink {
 
   bool open(std::chrono::milliseconds timeout, std::string& error) override;
   void close() override;
-  bool is_open() const override { return fd_ >= 0; }
+  bool is_open() const override { return fd_.valid(); }
   long read_some(std::span<uint8_t> buffer, std::string& error) override;
   bool write_all(std::span<const uint8_t> bytes, std::string& error) override;
-  int fd() const override { return fd_; }
+  int fd() const override { return fd_.get(); }
   std::string describe() const override;
   bool try_next_setting() override;
 
@@ -39,7 +40,7 @@ class SerialLink : public ByteLink {
   std::string device_;
   std::vector<int> rates_;  // the configured rate first, then the other usual ones
   std::size_t rate_index_ = 0;
-  int fd_ = -1;
+  posix::UniqueFd fd_;
 };
 
 }  // namespace pmesh::sip_bridge

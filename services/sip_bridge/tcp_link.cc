@@ -1,20 +1,10 @@
 #include "services/sip_bridge/tcp_link.h"
 
-#include <arpa/inet.h>
-#include <fcntl.h>
-#include <netdb.h>
-#include <netinet/in.h>
-#include <netinet/tcp.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <charconv>
-#include <cstring>
 #include <stdexcept>
 
-#include "services/sip_bridge/internal/fd_io.h"
+#include "idl/posix/fd_io.h"
+#include "idl/posix/tcp_socket.h"
 
 namespace pmesh::sip_bridge {
 
@@ -48,72 +38,35 @@ std::string TcpLink::describe() const {
 
 bool TcpLink::open(std::chrono::milliseconds timeout, std::string& error) {
   close();
-  addrinfo hints{};
-  hints.ai_family = AF_INET;
-  hints.ai_socktype = SOCK_STREAM;
-  addrinfo* found = nullptr;
-  const int rc = ::getaddrinfo(endpoint_.host.c_str(), nullptr, &hints, &found);
-  if (rc != 0 || found == nullptr) {
-    error = describe() + ": cannot resolve host: " + gai_strerror(rc);
-    return false;
-  }
-  sockaddr_in addr = *reinterpret_cast<sockaddr_in*>(found->ai_addr);
-  ::freeaddrinfo(found);
-  addr.sin_port = htons(endpoint_.port);
-
-  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (fd < 0) {
-    error = describe() + ": socket: " + std::strerror(errno);
-    return false;
-  }
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
-    if (errno != EINPROGRESS) {
-      error = describe() + ": connect: " + std::strerror(errno);
-      ::close(fd);
-      return false;
-    }
-    pollfd p{fd, POLLOUT, 0};
-    const int n = ::poll(&p, 1, static_cast<int>(timeout.count()));
-    int so_error = 0;
-    socklen_t len = sizeof so_error;
-    if (n <= 0) {
-      error = describe() + ": connect timed out after " + std::to_string(timeout.count()) + " ms";
-      ::close(fd);
-      return false;
-    }
-    ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &so_error, &len);
-    if (so_error != 0) {
-      error = describe() + ": connect: " + std::strerror(so_error);
-      ::close(fd);
-      return false;
-    }
-  }
-  // Commands are a few bytes each; Nagle would hold them back for an ACK.
-  const int one = 1;
-  ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-  fd_ = fd;
-  return true;
+  fd_ = posix::connect_tcp(endpoint_.host, endpoint_.port, timeout, describe(), error);
+  return fd_.valid();
 }
 
 void TcpLink::close() {
-  if (fd_ >= 0) ::close(fd_);
-  fd_ = -1;
+  fd_.reset();
 }
 
 long TcpLink::read_some(std::span<uint8_t> buffer, std::string& error) {
-  if (fd_ < 0) {
+  if (!fd_.valid()) {
     error = describe() + ": not open";
     return -1;
   }
-  return internal::read_available(fd_, buffer, true, describe(), error);
+  const posix::IoResult r = posix::read_some(fd_.get(), buffer, posix::ZeroRead::EndOfStream);
+  if (r.broken()) {
+    error = describe() + ": " + r.error;
+    return -1;
+  }
+  return static_cast<long>(r.bytes);
 }
 
 bool TcpLink::write_all(std::span<const uint8_t> bytes, std::string& error) {
-  if (fd_ < 0) {
+  if (!fd_.valid()) {
     error = describe() + ": not open";
     return false;
   }
-  return internal::write_fully(fd_, bytes, 500, true, describe(), error);
+  const posix::IoResult r = posix::write_fully(fd_.get(), bytes, 500, posix::Channel::Socket);
+  if (!r.ok()) error = describe() + ": " + r.error;
+  return r.ok();
 }
 
 }  // namespace pmesh::sip_bridge

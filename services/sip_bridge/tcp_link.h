@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "idl/posix/unique_fd.h"
 #include "services/sip_bridge/byte_link.h"
 
 namespace pmesh::sip_bridge {
@@ -23,15 +24,15 @@ class TcpLink : public ByteLink {
 
   bool open(std::chrono::milliseconds timeout, std::string& error) override;
   void close() override;
-  bool is_open() const override { return fd_ >= 0; }
+  bool is_open() const override { return fd_.valid(); }
   long read_some(std::span<uint8_t> buffer, std::string& error) override;
   bool write_all(std::span<const uint8_t> bytes, std::string& error) override;
-  int fd() const override { return fd_; }
+  int fd() const override { return fd_.get(); }
   std::string describe() const override;
 
  private:
   TcpEndpoint endpoint_;
-  int fd_ = -1;
+  posix::UniqueFd fd_;
 };
 
 }  // namespace pmesh::sip_bridge

@@ -6,16 +6,18 @@
 #include <stdexcept>
 #include <vector>
 
+#include "idl/posix/fd_io.h"
+#include "idl/posix/pseudo_terminal.h"
+#include "idl/posix/tcp_socket.h"
 #include "services/arcos/command.h"
 #include "services/arcos/packet.h"
 #include "services/arcos/packet_parser.h"
-#include "sim_ode/arcos_server/internal/posix_io.h"
 #include "sim_ode/arcos_server/internal/sip_builder.h"
 
 namespace pmesh::sim {
 
-using internal::IoStatus;
-using internal::UniqueFd;
+using posix::IoStatus;
+using posix::UniqueFd;
 using std::chrono::nanoseconds;
 
 namespace {
@@ -45,10 +47,10 @@ class ArcosServer::Impl {
     if (config_.sip_period.count() <= 0) {
       throw std::invalid_argument("ARCOS server: the SIP period must be positive");
     }
-    listener_ = internal::open_listener(config_.bind_address, config_.port);
-    port_ = internal::bound_port(listener_.get());
+    listener_ = posix::open_listener(config_.bind_address, config_.port, "ARCOS server");
+    port_ = posix::bound_port(listener_.get());
     if (!config_.pty_link.empty()) {
-      internal::Pty pty = internal::open_pty(config_.pty_link);
+      posix::PseudoTerminal pty = posix::open_pseudo_terminal(config_.pty_link, "ARCOS server pty");
       pty_path_ = pty.slave_path;
       pty_.emplace();
       pty_->fd = std::move(pty.master);
@@ -85,7 +87,7 @@ class ArcosServer::Impl {
  private:
   void accept_clients() {
     for (;;) {
-      UniqueFd fd = internal::accept_client(listener_.get());
+      UniqueFd fd = posix::accept_client(listener_.get());
       if (!fd.valid()) return;
       if (tcp_) {
         ++stats_.refused_connections;  // closed by fd's destructor: the client sees EOF
@@ -101,10 +103,12 @@ class ArcosServer::Impl {
   // Reads what the link has and handles every complete packet.
   void service(Link& link) {
     std::vector<uint8_t> bytes;
+    uint8_t chunk[4096];
     for (int rounds = 0; rounds < 16; ++rounds) {  // bounded: a flood cannot stall the simulation
-      const std::size_t before = bytes.size();
-      const IoStatus st = internal::read_some(link.fd.get(), bytes);
-      if (st == IoStatus::HungUp) {
+      const posix::IoResult r =
+          posix::read_some(link.fd.get(), chunk, posix::ZeroRead::EndOfStream);
+      bytes.insert(bytes.end(), chunk, chunk + r.bytes);
+      if (r.broken()) {
         hung_up(link);
         break;
       }
@@ -115,7 +119,7 @@ class ArcosServer::Impl {
         link.out_sent = 0;
         ::tcflush(link.fd.get(), TCOFLUSH);
       }
-      if (st == IoStatus::WouldBlock || bytes.size() == before) break;
+      if (r.status == IoStatus::WouldBlock || r.bytes == 0) break;
     }
     if (!bytes.empty()) link.parser.feed(bytes);
     while (auto payload = link.parser.next())
@@ -298,15 +302,15 @@ class ArcosServer::Impl {
   void flush(Link& link) {
     if (!link.fd.valid() || link.out_sent >= link.out.size()) return;
     if (!link.socket && !link.peer_present) return;
-    std::size_t written = 0;
-    const IoStatus st = internal::write_some(
-        link.fd.get(), std::span(link.out).subspan(link.out_sent), written, link.socket);
-    link.out_sent += written;
+    const posix::IoResult r =
+        posix::write_some(link.fd.get(), std::span(link.out).subspan(link.out_sent),
+                          link.socket ? posix::Channel::Socket : posix::Channel::Other);
+    link.out_sent += r.bytes;
     if (link.out_sent == link.out.size()) {
       link.out.clear();
       link.out_sent = 0;
     }
-    if (st == IoStatus::HungUp) hung_up(link);
+    if (r.broken()) hung_up(link);
   }
 
   void retire_parser_stats(const arcos::ParserStats& s) {

@@ -17,3 +17,5 @@ add_test(NAME fuzzy_controller_bench_smoke
          COMMAND fuzzy_controller_bench --smoke --benchmark_min_time=0.01)
 set_tests_properties(fuzzy_controller_bench_smoke PROPERTIES LABELS bench TIMEOUT 120
                      ENVIRONMENT "PMESH_TEST_DOMAIN=${fuzzy_bench_domain};PMESH_BIN_DIR=${PROJECT_BINARY_DIR}/bin")
+target_compile_definitions(fuzzy_controller_bench PRIVATE
+  PMESH_FUZZY_DEFAULT_RULES="${PROJECT_SOURCE_DIR}/services/fuzzy_controller/rules/pioneer_avoid.fll")

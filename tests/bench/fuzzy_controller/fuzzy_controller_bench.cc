@@ -108,9 +108,9 @@ void BM_ScanToCommandThroughDds(benchmark::State& state) {
   uint64_t timeouts = 0;
   for (auto _ : state) {
     scan.stamp_ns = 0;
-    sonar.write(scan);
-    const uint64_t seq = scan.seq;
-    const int64_t sent = scan.stamp_ns;
+    const WriteStamp stamp = sonar.write(scan);
+    const uint64_t seq = stamp.seq;
+    const int64_t sent = stamp.stamp_ns;
     bool seen = false;
     for (int tries = 0; tries < 20 && !seen; ++tries) {
       traces.take_each(

@@ -31,8 +31,7 @@ class PingSide {
     set_text(sample.robot, kPingKey);
     sample.stamp_ns = 0;
     const auto start = std::chrono::steady_clock::now();
-    writer_.write(sample);
-    const uint64_t sent = sample.seq;
+    const uint64_t sent = writer_.write(sample).seq;
     const auto until = start + timeout;
     bool back = false;
     while (!back) {

@@ -1,4 +1,5 @@
-// The mesh layer's QoS profiles behave as the top-level README's table says, over real DDS on loopback.
+// The mesh layer's QoS profiles behave as the top-level README's table says, over real DDS on
+// loopback.
 #include <gtest/gtest.h>
 
 #include <chrono>

@@ -71,8 +71,7 @@ std::optional<Published> exchange(Writer<pmesh_StereoFrame>& writer,
                                   Reader<pmesh_StereoObstacle>& reader, pmesh_StereoFrame& frame) {
   const auto until = std::chrono::steady_clock::now() + 60s;
   while (std::chrono::steady_clock::now() < until) {
-    writer.write(frame);
-    const uint64_t sent = frame.seq;
+    const uint64_t sent = writer.write(frame).seq;
     std::optional<Published> got;
     const auto answer_until = std::chrono::steady_clock::now() + 3s;
     while (!got && std::chrono::steady_clock::now() < answer_until) {

@@ -2,3 +2,6 @@ pmesh_add_unit_test(fuzzy_controller_test
   SOURCES fuzzy_engine_test.cc rule_base_behaviour_test.cc input_fusion_test.cc safety_policy_test.cc
           controller_core_test.cc
   LIBS pmesh_fuzzy_core)
+# The shipped rule base, from the source tree (tests are never installed).
+target_compile_definitions(fuzzy_controller_test PRIVATE
+  PMESH_FUZZY_DEFAULT_RULES="${PROJECT_SOURCE_DIR}/services/fuzzy_controller/rules/pioneer_avoid.fll")

@@ -1,12 +1,16 @@
 # Fixtures for the topic types (a distinctive sample of each, a field-by-field comparison), shared
 # with the integration tests of the mesh runtime and of pmesh-topic.
 add_library(pmesh_topic_samples STATIC topic_samples.cc)
-target_include_directories(pmesh_topic_samples PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pmesh_topic_samples PUBLIC pmesh_runtime GTest::gtest)
+pmesh_export_headers(pmesh_topic_samples)
 
 pmesh_add_unit_test(idl_json_test
   SOURCES json_round_trip_test.cc json_errors_test.cc base64_test.cc field_list_test.cc
   LIBS pmesh_json pmesh_topic_samples)
+
+pmesh_add_unit_test(idl_data_files_test
+  SOURCES data_files_test.cc
+  LIBS pmesh_service)
 
 pmesh_add_unit_test(idl_qos_test
   SOURCES qos_override_test.cc

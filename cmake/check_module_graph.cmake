@@ -1,0 +1,48 @@
+# The module_graph test (cmake -P): no functional core includes Cyclone DDS or a generated topic
+# type, no project source reaches into another folder with a relative "../" include, and only a
+# module itself (and the tests) includes what is under its internal/.
+#   -DLIST=<core=file lines>  -DGENERATED=<Type.h;...>  -DSOURCE_ROOT=<source tree>
+file(STRINGS ${LIST} entries)
+set(failures "")
+foreach(entry ${entries})
+  string(REGEX MATCH "^([^=]+)=(.*)$" _ "${entry}")
+  set(core ${CMAKE_MATCH_1})
+  set(path ${CMAKE_MATCH_2})
+  file(STRINGS ${path} includes REGEX "^[ \t]*#[ \t]*include")
+  foreach(line ${includes})
+    if(line MATCHES "[<\"]dds/")
+      list(APPEND failures "${path}: ${core} is a core and includes DDS: ${line}")
+    endif()
+    foreach(generated ${GENERATED})
+      if(line MATCHES "[<\"]${generated}[>\"]")
+        list(APPEND failures "${path}: ${core} is a core and includes the topic type ${generated}")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+file(GLOB_RECURSE sources ${SOURCE_ROOT}/idl/*.cc ${SOURCE_ROOT}/idl/*.h
+     ${SOURCE_ROOT}/services/*.cc ${SOURCE_ROOT}/services/*.h ${SOURCE_ROOT}/sim_ode/*.cc
+     ${SOURCE_ROOT}/sim_ode/*.h ${SOURCE_ROOT}/dashboard/*.cc ${SOURCE_ROOT}/dashboard/*.h
+     ${SOURCE_ROOT}/tests/*.cc ${SOURCE_ROOT}/tests/*.h)
+foreach(path ${sources})
+  file(RELATIVE_PATH rel ${SOURCE_ROOT} ${path})
+  file(STRINGS ${path} includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+  foreach(line ${includes})
+    if(line MATCHES "\"\\.\\./")
+      list(APPEND failures "${path}: relative include across folders: ${line}")
+    elseif(NOT rel MATCHES "^tests/" AND line MATCHES "\"([^\"]*)/internal/")
+      set(owner ${CMAKE_MATCH_1})  # the last MATCHES sets it
+      string(LENGTH "${owner}/" n)
+      string(SUBSTRING "${rel}" 0 ${n} prefix)
+      if(NOT prefix STREQUAL "${owner}/")
+        list(APPEND failures "${path}: includes another module's internal header: ${line}")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH entries checked)
+if(failures)
+  list(JOIN failures "\n  " text)
+  message(FATAL_ERROR "module graph broken:\n  ${text}")
+endif()
+message(STATUS "module graph: ${checked} core files include no DDS; no relative or foreign internal includes")
