@@ -4,7 +4,10 @@
 #                  no C++ binding)
 #   pmesh_runtime  the one typed C++ layer over Cyclone: Participant, Topic<T>, Writer<T>,
 #                  Reader<T>, QoS profiles, status counters
-#   pmesh_service  the service skeleton: common flags, signals, heartbeat, logging
+#   pmesh_service_loop  the service loop without DDS: EventLoop (poll on fds, timers, wakes) and
+#                  the shutdown signal
+#   pmesh_service  the service skeleton: common flags, heartbeat, logging, the Executor (readers
+#                  on the service loop)
 #   pmesh_json     every topic type to and from JSON, and the registry of topics by name
 #   pmesh-topic    the mesh's topic tool (list, echo, hz, pub)
 
@@ -38,12 +41,19 @@ add_library(pmesh_runtime
 target_include_directories(pmesh_runtime PUBLIC ${PROJECT_SOURCE_DIR} ${PMESH_GENERATED_DIR})
 target_link_libraries(pmesh_runtime PUBLIC pmesh_types CycloneDDS::ddsc Threads::Threads)
 
+# No DDS: unit-tested on its own (tests/unit/idl).
+add_library(pmesh_service_loop
+  service/event_loop.cc
+  service/shutdown_signal.cc)
+target_include_directories(pmesh_service_loop PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pmesh_service_loop PUBLIC Threads::Threads)
+
 add_library(pmesh_service
   service/common_options.cc
   service/heartbeat.cc
   service/logging.cc
-  service/service_context.cc
-  service/shutdown_signal.cc)
-target_link_libraries(pmesh_service PUBLIC pmesh_runtime CLI11::CLI11 spdlog::spdlog)
+  service/service_context.cc)
+target_link_libraries(pmesh_service PUBLIC pmesh_runtime pmesh_service_loop CLI11::CLI11
+                                           spdlog::spdlog)
 
 pmesh_add_present_subdirectories()

@@ -2,6 +2,8 @@
 
 #include <pthread.h>
 #include <signal.h>
+#include <sys/eventfd.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <condition_variable>
@@ -16,12 +18,21 @@ std::atomic<int> g_signal{0};
 std::mutex g_mutex;
 std::condition_variable g_cv;
 
+// Made on first use (by fd() or the first request), so a request before any loop asked for it
+// still leaves it readable.
+int shutdown_fd() {
+  static const int fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+  return fd;
+}
+
 void notify() {
   {
     std::lock_guard lock(g_mutex);
     g_requested = true;
   }
   g_cv.notify_all();
+  const uint64_t one = 1;
+  [[maybe_unused]] const auto n = ::write(shutdown_fd(), &one, sizeof one);
 }
 
 }  // namespace
@@ -59,6 +70,10 @@ void ShutdownSignal::request() {
 bool ShutdownSignal::wait_for(std::chrono::nanoseconds duration) {
   std::unique_lock lock(g_mutex);
   return !g_cv.wait_for(lock, duration, [] { return g_requested.load(); });
+}
+
+int ShutdownSignal::fd() {
+  return shutdown_fd();
 }
 
 int ShutdownSignal::signal_number() {

@@ -1,5 +1,5 @@
-// ShutdownSignal: turns SIGINT and SIGTERM into a flag that service loops poll and a wait that
-// returns early, without doing anything unsafe inside a signal handler.
+// ShutdownSignal: turns SIGINT and SIGTERM into a flag, a wait that returns early and a file
+// descriptor that service loops wait on, without doing anything unsafe inside a signal handler.
 //
 // install() blocks the two signals in the calling thread (so in every thread created after it,
 // Cyclone's included) and starts one thread that receives them with sigwait().
@@ -25,6 +25,10 @@ class ShutdownSignal {
 
   // The signal that asked for shutdown, 0 when none did.
   static int signal_number();
+
+  // A file descriptor that becomes readable when shutdown is requested and stays readable (it
+  // is never drained): event loops poll it to end their wait (EventLoop::add_stop_fd).
+  static int fd();
 };
 
 }  // namespace pmesh

@@ -26,3 +26,7 @@ if(PMESH_VALGRIND AND NOT PMESH_SANITIZE)
                    --error-exitcode=1 --quiet $<TARGET_FILE:idl_json_test>)
   set_tests_properties(idl_json_leak_check PROPERTIES LABELS "unit;valgrind" TIMEOUT 120)
 endif()
+
+pmesh_add_unit_test(idl_event_loop_test
+  SOURCES event_loop_test.cc
+  LIBS pmesh_service_loop)
