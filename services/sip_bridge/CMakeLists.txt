@@ -2,8 +2,8 @@
 #   arcos/   the ARCOS codec library (pmesh_arcos), shared with sim_ode's ARCOS server
 pmesh_add_present_subdirectories()
 
-# The bridge's functional core: links, session, conversions, command gate. No DDS calls (it uses
-# the topic types' plain C structs only).
+# The bridge's functional core: links, session, conversions, command gate. No DDS: it works on its
+# own types (bridge_types.h) and links neither pmesh_types nor Cyclone.
 add_library(pmesh_sip_bridge_core STATIC
   bridge_core.cc
   command_gate.cc
@@ -15,10 +15,10 @@ add_library(pmesh_sip_bridge_core STATIC
   tcp_link.cc
   vel2.cc)
 target_include_directories(pmesh_sip_bridge_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pmesh_sip_bridge_core PUBLIC pmesh_arcos pmesh_types)
+target_link_libraries(pmesh_sip_bridge_core PUBLIC pmesh_arcos)
 
-# The DDS adapter.
-add_library(pmesh_sip_bridge STATIC sip_bridge.cc)
+# The DDS adapter: the conversions to and from the topic types, and the service loop.
+add_library(pmesh_sip_bridge STATIC idl_conversion.cc sip_bridge.cc)
 target_link_libraries(pmesh_sip_bridge PUBLIC pmesh_sip_bridge_core pmesh_service)
 
 add_executable(sip-bridge main.cc)

@@ -1,25 +1,12 @@
 #include "services/sip_bridge/bridge_core.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "services/arcos/command.h"
 
 namespace pmesh::sip_bridge {
-
-pmesh_LinkStatus to_idl(LinkStatus s) {
-  switch (s) {
-    case LinkStatus::Disconnected:
-      return pmesh_LINK_DISCONNECTED;
-    case LinkStatus::Connecting:
-      return pmesh_LINK_CONNECTING;
-    case LinkStatus::Connected:
-      return pmesh_LINK_CONNECTED;
-    case LinkStatus::Reconnecting:
-      return pmesh_LINK_RECONNECTING;
-  }
-  return pmesh_LINK_DISCONNECTED;
-}
 
 BridgeCore::BridgeCore(ByteLink& link, BridgeConfig config, BridgeSink& sink, LogFn log)
     : config_(config),
@@ -36,9 +23,9 @@ BridgeCore::BridgeCore(ByteLink& link, BridgeConfig config, BridgeSink& sink, Lo
                }),
       gate_(config.commands, config.robot),
       odometry_(config.robot),
-      sonar_(config.robot),
-      readings_(8) {
-  state_.link = pmesh_LINK_CONNECTING;
+      sonar_(config.robot) {
+  state_.link = LinkStatus::Connecting;
+  scan_.readings.resize(8);
 }
 
 void BridgeCore::log(LogLevel level, const std::string& line) {
@@ -75,6 +62,19 @@ void BridgeCore::tick(Clock::time_point now, int64_t wall_ns) {
     last_state_publish_ = now;
     publish_state();
   }
+}
+
+BridgeCore::Clock::time_point BridgeCore::next_deadline() const {
+  if (shut_down_) return Clock::time_point::max();
+  // Before the first tick, and after a link status change tick() has yet to publish: now.
+  if (last_state_publish_ == Clock::time_point{} || session_.link_status() != published_link_) {
+    return Clock::time_point{};
+  }
+  Clock::time_point next = session_.next_deadline();
+  if (!gate_.timed_out()) next = std::min(next, gate_.deadline());
+  if (session_.link_status() != LinkStatus::Connected)
+    next = std::min(next, last_state_publish_ + config_.idle_state_period);
+  return next;
 }
 
 void BridgeCore::command(const WheelRequest& request, Clock::time_point now, int64_t wall_ns) {
@@ -146,14 +146,15 @@ void BridgeCore::on_sip(const arcos::StandardSip& sip, Clock::time_point now) {
   state_.motors_enabled = (sip.flags & 0x0001) != 0;
   state_.sonar_enabled = (sip.flags & 0x001E) != 0;
 
-  pmesh_SonarScan scan{};
+  SonarScanData& scan = scan_;
   scan.stamp_ns = wall_ns_;
   scan.min_range_m = static_cast<float>(p.sonar_min_range_m);
   scan.max_range_m = static_cast<float>(p.sonar_max_range_m);
   scan.beam_width_rad = static_cast<float>(p.sonar_beam_width_rad);
   const auto ring = sonar_.scan(now);
+  scan.readings.resize(ring.size());
   for (std::size_t i = 0; i < ring.size(); ++i) {
-    pmesh_SonarReading& r = readings_[i];
+    SonarReadingData& r = scan.readings[i];
     r.index = ring[i].index;
     r.range_m = static_cast<float>(ring[i].range_m);
     r.echo = ring[i].echo;
@@ -162,10 +163,6 @@ void BridgeCore::on_sip(const arcos::StandardSip& sip, Clock::time_point now) {
     r.y_m = static_cast<float>(ring[i].pose.y_m);
     r.heading_rad = static_cast<float>(ring[i].pose.heading_rad);
   }
-  scan.readings._buffer = readings_.data();
-  scan.readings._length = static_cast<uint32_t>(readings_.size());
-  scan.readings._maximum = static_cast<uint32_t>(readings_.size());
-  scan.readings._release = false;
   sink_.publish_sonar(scan);
   last_state_publish_ = now;
   publish_state();
@@ -174,7 +171,7 @@ void BridgeCore::on_sip(const arcos::StandardSip& sip, Clock::time_point now) {
 void BridgeCore::refresh_state() {
   const CommandCounters& c = gate_.counters();
   const SessionStats& s = session_.stats();
-  state_.link = shut_down_ ? pmesh_LINK_DISCONNECTED : to_idl(session_.link_status());
+  state_.link = shut_down_ ? LinkStatus::Disconnected : session_.link_status();
   state_.command_timeout = gate_.timed_out();
   state_.commanded_left_mps = static_cast<float>(gate_.last_sent().left_mps);
   state_.commanded_right_mps = static_cast<float>(gate_.last_sent().right_mps);
@@ -192,7 +189,7 @@ void BridgeCore::refresh_state() {
 void BridgeCore::publish_state() {
   refresh_state();
   published_link_ = shut_down_ ? LinkStatus::Disconnected : session_.link_status();
-  pmesh_RobotState out = state_;
+  RobotStateData out = state_;
   out.stamp_ns = wall_ns_;
   sink_.publish_state(out);
 }

@@ -1,5 +1,5 @@
 // BridgeCore: everything sip-bridge does, without DDS. It runs the Session over a ByteLink, turns
-// each SIP into a SonarScan and a RobotState (SI units, the topic types' plain C structs), passes
+// each SIP into a sonar scan and a robot state (SI units, the core's own types, bridge_types.h), passes
 // WheelCommands through the CommandGate to the robot as VEL2, stops the robot when commands go
 // stale, and on shutdown stops the robot and sends CLOSE. The DDS adapter (SipBridge) only moves
 // samples between the mesh and this class.
@@ -11,8 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "RobotState.h"
-#include "SonarScan.h"
+#include "services/sip_bridge/bridge_types.h"
 #include "services/sip_bridge/command_gate.h"
 #include "services/sip_bridge/odometry.h"
 #include "services/sip_bridge/robot_parameters.h"
@@ -31,12 +30,12 @@ struct BridgeConfig {
 };
 
 // Where the core's output goes: the adapter writes it to DDS, tests record it. The samples are
-// valid only during the call (the scan's readings point into the core's memory).
+// valid only during the call.
 class BridgeSink {
  public:
   virtual ~BridgeSink() = default;
-  virtual void publish_sonar(pmesh_SonarScan& scan) = 0;
-  virtual void publish_state(pmesh_RobotState& state) = 0;
+  virtual void publish_sonar(const SonarScanData& scan) = 0;
+  virtual void publish_state(const RobotStateData& state) = 0;
 };
 
 class BridgeCore {
@@ -51,13 +50,18 @@ class BridgeCore {
   // mesh's clock (ns since the epoch), used for sample stamps and command ages.
   void tick(Clock::time_point now, int64_t wall_ns);
 
+  // When tick() next has something to do on its own (a sync retry, PULSE, a silent link, the
+  // command watchdog, the idle RobotState), bytes from the link and commands aside: the adapter
+  // sleeps until then. Clock::time_point::max() when nothing is due (after shutdown).
+  Clock::time_point next_deadline() const;
+
   // A WheelCommand from the mesh.
   void command(const WheelRequest& request, Clock::time_point now, int64_t wall_ns);
 
   // Stops the robot (VEL2 0 0), sends CLOSE, publishes a last RobotState (link disconnected).
   void shutdown(Clock::time_point now, int64_t wall_ns);
 
-  const pmesh_RobotState& state() const { return state_; }
+  const RobotStateData& state() const { return state_; }
   const Session& session() const { return session_; }
   const CommandGate& gate() const { return gate_; }
   int fd() const { return session_.fd(); }
@@ -78,15 +82,13 @@ class BridgeCore {
   CommandGate gate_;
   Odometry odometry_;
   SonarTracker sonar_;
-  pmesh_RobotState state_{};
-  std::vector<pmesh_SonarReading> readings_;
+  RobotStateData state_{};
+  SonarScanData scan_;  // reused for every SIP
   int64_t wall_ns_ = 0;  // the wall clock of the current tick
   LinkStatus published_link_ = LinkStatus::Disconnected;
   Clock::time_point last_state_publish_{};
   Clock::time_point last_reject_log_{}, last_stale_log_{}, last_clamp_log_{};
   bool shut_down_ = false;
 };
-
-pmesh_LinkStatus to_idl(LinkStatus s);
 
 }  // namespace pmesh::sip_bridge

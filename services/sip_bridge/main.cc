@@ -40,7 +40,6 @@ int main(int argc, char** argv) {
         std::chrono::nanoseconds(static_cast<int64_t>(std::llround(command_timeout_s * 1e9)));
     pmesh::sip_bridge::SipBridge bridge(
         ctx.participant(), config, pmesh::sip_bridge::make_link(link),
-        [&ctx] { return ctx.stop_requested(); },
         [&ctx](pmesh::sip_bridge::LinkStatus status, const std::string& what) {
           if (status == pmesh::sip_bridge::LinkStatus::Connected) {
             ctx.set_state(pmesh_SERVICE_RUNNING, "connected to " + what);

@@ -117,6 +117,22 @@ void Session::tick(Clock::time_point now) {
   }
 }
 
+Session::Clock::time_point Session::next_deadline() const {
+  switch (state_) {
+    case SessionState::Idle:
+      return Clock::time_point{};  // open at once
+    case SessionState::Backoff:
+    case SessionState::Syncing:
+    case SessionState::Opening:
+      return deadline_;
+    case SessionState::Connected:
+      return std::min(last_sip_ + config_.sip_timeout, last_pulse_ + config_.pulse_period);
+    case SessionState::Closed:
+      break;
+  }
+  return Clock::time_point::max();
+}
+
 void Session::open_link(Clock::time_point now) {
   std::string error;
   if (!link_.open(config_.connect_timeout, error)) {

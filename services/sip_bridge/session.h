@@ -69,6 +69,11 @@ class Session {
   // the link's connect timeout (and only while opening).
   void tick(Clock::time_point now);
 
+  // When tick() next has a timer of its own to serve (open the link, retry a sync, give up on the
+  // first SIP, send PULSE, call a silent link dropped); bytes arriving on fd() aside. A time in
+  // the past means now; Clock::time_point::max() means never (closed).
+  Clock::time_point next_deadline() const;
+
   // Sends a command (payload, unframed) when the session is open (Opening or Connected); false
   // otherwise or when the write failed (the link is then dropped).
   bool send(std::span<const uint8_t> payload, Clock::time_point now);

@@ -1,16 +1,14 @@
 #include "services/sip_bridge/sip_bridge.h"
 
-#include <poll.h>
 #include <spdlog/spdlog.h>
-#include <sys/eventfd.h>
-#include <unistd.h>
 
-#include <stdexcept>
 #include <vector>
 
 #include "idl/runtime/clock.h"
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
+#include "idl/service/executor.h"
+#include "services/sip_bridge/idl_conversion.h"
 #include "services/sip_bridge/serial_link.h"
 #include "services/sip_bridge/tcp_link.h"
 
@@ -37,16 +35,24 @@ const char* describe(LinkStatus s) {
   return "?";
 }
 
-// The core's output, written to DDS.
+// The core's output, converted (idl_conversion.h) and written to DDS.
 class DdsSink : public BridgeSink {
  public:
   explicit DdsSink(Participant& participant) : sonar_(participant), state_(participant) {}
-  void publish_sonar(pmesh_SonarScan& scan) override { sonar_.write(scan); }
-  void publish_state(pmesh_RobotState& state) override { state_.write(state); }
+  void publish_sonar(const SonarScanData& scan) override {
+    pmesh_SonarScan out;
+    to_idl(scan, readings_, out);
+    sonar_.write(out);
+  }
+  void publish_state(const RobotStateData& state) override {
+    pmesh_RobotState out = to_idl(state);
+    state_.write(out);
+  }
 
  private:
   Writer<pmesh_SonarScan> sonar_;
   Writer<pmesh_RobotState> state_;
+  std::vector<pmesh_SonarReading> readings_;  // the scan's readings, reused for every SIP
 };
 
 }  // namespace
@@ -54,9 +60,8 @@ class DdsSink : public BridgeSink {
 class SipBridge::Impl {
  public:
   Impl(Participant& participant, BridgeConfig config, std::unique_ptr<ByteLink> link,
-       std::function<bool()> stop, std::function<void(LinkStatus, const std::string&)> on_link)
+       std::function<void(LinkStatus, const std::string&)> on_link)
       : link_(std::move(link)),
-        stop_(std::move(stop)),
         on_link_(std::move(on_link)),
         sink_(participant),
         commands_(participant, ReaderOptions{.qos = std::nullopt, .robot = participant.robot()}),
@@ -68,21 +73,27 @@ class SipBridge::Impl {
                   spdlog::info("{}", line);
                 }
               }) {
-    wake_fd_ = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
-    if (wake_fd_ < 0) throw std::runtime_error("sip-bridge: eventfd failed");
-    // Cyclone's listener thread only wakes the loop; the loop takes the samples.
-    commands_.on_data([this](Reader<pmesh_WheelCommand>&) {
-      const uint64_t one = 1;
-      [[maybe_unused]] const auto n = ::write(wake_fd_, &one, sizeof one);
+    EventLoop& loop = executor_.loop();
+    // The core's own timers (sync retries, PULSE, silent link, command watchdog, idle state):
+    // one deadline, moved after every event, since commands and bytes move it.
+    timer_ = loop.add_deadline(EventLoop::Clock::time_point{}, [this](EventLoop::TimePoint now) {
+      core_.tick(now, now_ns());
+      report_link();
+      return core_.next_deadline();
+    });
+    // Bytes from the robot; the fd changes when the link reconnects.
+    loop.add_fd([this] { return core_.fd(); },
+                [this](EventLoop::TimePoint now) {
+                  core_.tick(now, now_ns());
+                  after_event();
+                });
+    executor_.add_reader(commands_, [this](const pmesh_WheelCommand& c, const dds_sample_info_t&) {
+      core_.command(from_idl(c), std::chrono::steady_clock::now(), now_ns());
+      after_event();
     });
     spdlog::info("sip-bridge: robot link {}, command timeout {} ms, command lifespan {} ms",
                  link_->describe(), core_.gate().config().timeout.count() / 1000000,
                  core_.gate().config().lifespan.count() / 1000000);
-  }
-
-  ~Impl() {
-    commands_.on_data(nullptr);
-    if (wake_fd_ >= 0) ::close(wake_fd_);
   }
 
   static BridgeConfig with_lifespan(BridgeConfig config, const QosSettings& qos) {
@@ -93,57 +104,49 @@ class SipBridge::Impl {
   }
 
   int run() {
-    LinkStatus reported = LinkStatus::Disconnected;
-    std::vector<WheelRequest> pending;
-    while (!stop_()) {
-      pollfd fds[2] = {{wake_fd_, POLLIN, 0}, {core_.fd(), POLLIN, 0}};
-      const nfds_t n = core_.fd() >= 0 ? 2 : 1;
-      // 20 ms bounds how late timers (sync retries, PULSE, watchdog) run; I/O wakes us at once.
-      ::poll(fds, n, 20);
-      uint64_t count = 0;
-      [[maybe_unused]] const auto r = ::read(wake_fd_, &count, sizeof count);
-
-      pending.clear();
-      commands_.take_each([&](const pmesh_WheelCommand& c, const dds_sample_info_t&) {
-        pending.push_back(WheelRequest{c.left_mps, c.right_mps, c.stamp_ns});
-      });
-      const auto now = std::chrono::steady_clock::now();
-      const int64_t wall = now_ns();
-      for (const WheelRequest& request : pending)
-        core_.command(request, now, wall);
-      core_.tick(now, wall);
-
-      const LinkStatus status = core_.session().link_status();
-      if (status != reported) {
-        reported = status;
-        if (on_link_) on_link_(status, link_->describe());
-        spdlog::info("link {}: {}", link_->describe(), describe(status));
-      }
-    }
+    executor_.spin();
     core_.shutdown(std::chrono::steady_clock::now(), now_ns());
     return 0;
   }
 
+  void stop() { executor_.stop(); }
+
  private:
+  void after_event() {
+    report_link();
+    executor_.loop().reschedule(timer_, core_.next_deadline());
+  }
+
+  void report_link() {
+    const LinkStatus status = core_.session().link_status();
+    if (status == reported_) return;
+    reported_ = status;
+    if (on_link_) on_link_(status, link_->describe());
+    spdlog::info("link {}: {}", link_->describe(), describe(status));
+  }
+
   std::unique_ptr<ByteLink> link_;
-  std::function<bool()> stop_;
   std::function<void(LinkStatus, const std::string&)> on_link_;
   DdsSink sink_;
   Reader<pmesh_WheelCommand> commands_;
   BridgeCore core_;
-  int wake_fd_ = -1;
+  LinkStatus reported_ = LinkStatus::Disconnected;
+  EventLoop::TimerId timer_ = 0;
+  Executor executor_;  // last: its listeners go first
 };
 
 SipBridge::SipBridge(Participant& participant, BridgeConfig config, std::unique_ptr<ByteLink> link,
-                     std::function<bool()> stop_requested,
                      std::function<void(LinkStatus, const std::string&)> on_link)
-    : impl_(std::make_unique<Impl>(participant, config, std::move(link), std::move(stop_requested),
-                                   std::move(on_link))) {}
+    : impl_(std::make_unique<Impl>(participant, config, std::move(link), std::move(on_link))) {}
 
 SipBridge::~SipBridge() = default;
 
 int SipBridge::run() {
   return impl_->run();
+}
+
+void SipBridge::stop() {
+  impl_->stop();
 }
 
 }  // namespace pmesh::sip_bridge

@@ -1,6 +1,6 @@
 // SipBridge: the DDS shell around BridgeCore. It subscribes to this robot's WheelCommand,
-// publishes SonarScan and RobotState, and runs one event loop that wakes on bytes from the robot
-// or a WheelCommand arriving (no polling delay on either path).
+// publishes SonarScan and RobotState, and runs the service loop (Executor): it wakes on bytes from
+// the robot, a WheelCommand arriving, the core's next deadline or shutdown, and never polls.
 #pragma once
 
 #include <functional>
@@ -24,17 +24,19 @@ std::unique_ptr<ByteLink> make_link(const LinkOptions& options);
 
 class SipBridge {
  public:
-  // `stop_requested` is polled by run(); `on_link` hears link status changes (the service
-  // heartbeat reports them).
+  // `on_link` hears link status changes (the service heartbeat reports them).
   SipBridge(Participant& participant, BridgeConfig config, std::unique_ptr<ByteLink> link,
-            std::function<bool()> stop_requested,
             std::function<void(LinkStatus, const std::string&)> on_link = {});
   ~SipBridge();
   SipBridge(const SipBridge&) = delete;
   SipBridge& operator=(const SipBridge&) = delete;
 
-  // Runs until stop_requested(); stops the robot and closes the session before returning 0.
+  // Runs until shutdown is requested (ShutdownSignal) or stop() is called; stops the robot and
+  // closes the session before returning 0.
   int run();
+
+  // Makes run() return (at once if it has not started); callable from any thread.
+  void stop();
 
  private:
   class Impl;

@@ -137,7 +137,7 @@ class Rig {
     return rig;
   }
   ~Rig() {
-    stop_ = true;
+    bridge_.load()->stop();
     thread_.join();
   }
 
@@ -160,8 +160,8 @@ class Rig {
       BridgeConfig config;
       config.commands.timeout = 10s;  // the benchmark publishes no steady command stream
       SipBridge bridge(bridge_participant_, config,
-                       std::make_unique<TcpLink>(TcpEndpoint{"127.0.0.1", robot.port()}),
-                       [this] { return stop_.load(); });
+                       std::make_unique<TcpLink>(TcpEndpoint{"127.0.0.1", robot.port()}));
+      bridge_ = &bridge;
       bridge.run();
     });
     robot.handshake();
@@ -172,7 +172,7 @@ class Rig {
   }
 
   Participant bridge_participant_{bench_config("bench-robot")};
-  std::atomic<bool> stop_{false};
+  std::atomic<SipBridge*> bridge_{nullptr};  // the bridge in thread_, for stop()
   std::thread thread_;
 };
 

@@ -1,4 +1,4 @@
-// BridgeCore: SIPs become SonarScan and RobotState in SI units; WheelCommands become VEL2 after
+// BridgeCore: SIPs become sonar scans and robot states in SI units (the core's own types); WheelCommands become VEL2 after
 // the gate; the watchdog stops the robot; shutdown stops it and closes the session. Fake robot
 // link, fake clocks, a recording sink.
 #include "services/sip_bridge/bridge_core.h"
@@ -9,7 +9,6 @@
 #include <limits>
 
 #include "fake_robot_link.h"
-#include "idl/runtime/idl_fields.h"
 
 namespace pmesh::sip_bridge {
 namespace {
@@ -20,16 +19,13 @@ using Clock = BridgeCore::Clock;
 
 struct RecordingSink : BridgeSink {
   struct Scan {
-    pmesh_SonarScan header;
-    std::vector<pmesh_SonarReading> readings;
+    SonarScanData header;
+    std::vector<SonarReadingData> readings;
   };
   std::vector<Scan> scans;
-  std::vector<pmesh_RobotState> states;
-  void publish_sonar(pmesh_SonarScan& scan) override {
-    const auto r = elements_of(scan.readings);
-    scans.push_back({scan, std::vector<pmesh_SonarReading>(r.begin(), r.end())});
-  }
-  void publish_state(pmesh_RobotState& state) override { states.push_back(state); }
+  std::vector<RobotStateData> states;
+  void publish_sonar(const SonarScanData& scan) override { scans.push_back({scan, scan.readings}); }
+  void publish_state(const RobotStateData& state) override { states.push_back(state); }
 };
 
 class BridgeCoreTest : public ::testing::Test {
@@ -105,8 +101,8 @@ TEST_F(BridgeCoreTest, SipBecomesSonarScanAndRobotStateInSiUnits) {
   EXPECT_FLOAT_EQ(scan.readings[7].y_m, -0.136f);
   EXPECT_NEAR(scan.readings[1].heading_rad, 50 * M_PI / 180, 1e-6);
 
-  const pmesh_RobotState& st = sink_.states.back();
-  EXPECT_EQ(st.link, pmesh_LINK_CONNECTED);
+  const RobotStateData& st = sink_.states.back();
+  EXPECT_EQ(st.link, LinkStatus::Connected);
   EXPECT_NEAR(st.x_m, 2150 * 0.465e-3, 1e-9);
   EXPECT_NEAR(st.y_m, -1075 * 0.465e-3, 1e-9);
   EXPECT_NEAR(st.theta_rad, M_PI / 2, 1e-9);
@@ -126,16 +122,16 @@ TEST_F(BridgeCoreTest, SipBecomesSonarScanAndRobotStateInSiUnits) {
 TEST_F(BridgeCoreTest, LinkStatusIsPublishedAsItChanges) {
   advance(milliseconds(10));
   ASSERT_FALSE(sink_.states.empty());
-  EXPECT_EQ(sink_.states.front().link, pmesh_LINK_CONNECTING);
+  EXPECT_EQ(sink_.states.front().link, LinkStatus::Connecting);
   connect();
-  EXPECT_EQ(sink_.states.back().link, pmesh_LINK_CONNECTED);
+  EXPECT_EQ(sink_.states.back().link, LinkStatus::Connected);
   robot_sends_sips_ = false;
   advance(milliseconds(1200));
-  EXPECT_EQ(sink_.states.back().link, pmesh_LINK_RECONNECTING);
+  EXPECT_EQ(sink_.states.back().link, LinkStatus::Reconnecting);
   EXPECT_FLOAT_EQ(sink_.states.back().v_mps, 0.0f);
   robot_sends_sips_ = true;
   advance(milliseconds(1000));
-  EXPECT_EQ(sink_.states.back().link, pmesh_LINK_CONNECTED);
+  EXPECT_EQ(sink_.states.back().link, LinkStatus::Connected);
   EXPECT_EQ(sink_.states.back().reconnects, 1u);
 }
 
@@ -145,7 +141,7 @@ TEST_F(BridgeCoreTest, WheelCommandGoesOutAsVel2AndClampingIsCounted) {
   core_.command(fresh(1.5, -0.3), now_, wall_);
   EXPECT_EQ(vel2_arguments(), (std::vector<int>{(5 << 8) | 10, arcos::vel2_argument(35, -15)}));
   advance(milliseconds(100));
-  const pmesh_RobotState& st = sink_.states.back();
+  const RobotStateData& st = sink_.states.back();
   EXPECT_EQ(st.commands_clamped, 1u);
   EXPECT_FLOAT_EQ(st.commanded_left_mps, 0.7f);
   EXPECT_FLOAT_EQ(st.commanded_right_mps, -0.3f);
@@ -176,6 +172,27 @@ TEST_F(BridgeCoreTest, NoFreshCommandStopsTheRobotOnceAndSaysSo) {
   advance(milliseconds(100));
   EXPECT_FALSE(sink_.states.back().command_timeout);
   EXPECT_EQ(vel2_arguments().back(), (5 << 8) | 5);
+}
+
+// The adapter sleeps until next_deadline(): ticking only then must still stop the robot on time,
+// and a deadline is never one that is already due (the loop would spin).
+TEST_F(BridgeCoreTest, TickingOnlyAtTheNextDeadlineStopsTheRobotOnTime) {
+  connect();
+  EXPECT_GT(core_.next_deadline(), now_);
+  core_.command(fresh(0.3, 0.3), now_, wall_);
+  const Clock::time_point commanded = now_;
+  link_.commands.clear();
+  for (int i = 0; i < 20 && vel2_arguments().empty(); ++i) {
+    const Clock::time_point next = core_.next_deadline();
+    ASSERT_GT(next, now_);
+    wall_ += std::chrono::duration_cast<std::chrono::nanoseconds>(next - now_).count();
+    now_ = next;
+    core_.tick(now_, wall_);
+  }
+  EXPECT_EQ(vel2_arguments(), (std::vector<int>{0}));
+  EXPECT_EQ(now_, commanded + config_.commands.timeout);
+  core_.shutdown(now_, wall_);
+  EXPECT_EQ(core_.next_deadline(), Clock::time_point::max());
 }
 
 TEST_F(BridgeCoreTest, StaleCommandsAreIgnored) {
@@ -217,7 +234,7 @@ TEST_F(BridgeCoreTest, BadPacketsAreCountedInRobotState) {
   link_.push_bytes({1, 2, 3});
   advance(milliseconds(200));
   EXPECT_GE(sink_.states.back().bad_packets, 1u);
-  EXPECT_EQ(sink_.states.back().link, pmesh_LINK_CONNECTED);
+  EXPECT_EQ(sink_.states.back().link, LinkStatus::Connected);
 }
 
 TEST_F(BridgeCoreTest, ShutdownStopsTheRobotThenCloses) {
@@ -230,7 +247,7 @@ TEST_F(BridgeCoreTest, ShutdownStopsTheRobotThenCloses) {
   EXPECT_EQ(before.number, static_cast<uint8_t>(arcos::Cmd::Vel2));
   EXPECT_EQ(before.value, 0);
   EXPECT_EQ(last.number, static_cast<uint8_t>(arcos::Cmd::Close));
-  EXPECT_EQ(sink_.states.back().link, pmesh_LINK_DISCONNECTED);
+  EXPECT_EQ(sink_.states.back().link, LinkStatus::Disconnected);
   EXPECT_FALSE(link_.is_open());
 }
 
