@@ -1,5 +1,6 @@
 # fuzzy-controller: the fuzzy obstacle-avoidance controller (issue 5).
-#   pmesh_fuzzy_core     the DDS-free core: FuzzyEngine, InputFusion, SafetyPolicy, ControllerCore
+#   pmesh_fuzzy_core     the DDS-free core: FuzzyEngine, InputFusion, SafetyPolicy, ScanWatchdog,
+#                        ControllerCore
 #   pmesh_fuzzy_service  the thin DDS adapter around the core
 #   fuzzy-controller     the program (the service, or --eval without DDS)
 add_library(pmesh_fuzzy_core STATIC
@@ -7,6 +8,7 @@ add_library(pmesh_fuzzy_core STATIC
   input_fusion.cc
   safety_policy.cc
   controller_core.cc
+  scan_watchdog.cc
   evaluation_report.cc
   internal/fll_diagnostics.cc)
 target_include_directories(pmesh_fuzzy_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 namespace pmesh::fuzzy {
 
@@ -10,7 +11,8 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
     : engine_(std::move(engine)),
       config_(std::move(config)),
       fusion_(config_.fusion),
-      safety_(config_.safety) {}
+      safety_(config_.safety),
+      watchdog_(config_.watchdog) {}
 
 Decision ControllerCore::stop(std::string reason) {
   Decision d;
@@ -19,8 +21,17 @@ Decision ControllerCore::stop(std::string reason) {
   return d;
 }
 
+std::optional<ControllerCore::IdleStop> ControllerCore::on_idle(int64_t now_ns) {
+  const std::optional<StaleScan> stale = watchdog_.check(now_ns);
+  if (!stale) return std::nullopt;
+  char reason[64];
+  std::snprintf(reason, sizeof reason, "no SonarScan for %.1f s", stale->silent_s);
+  return IdleStop{stop(reason), stale->first};
+}
+
 Decision ControllerCore::step(const SonarSnapshot& sonar,
                               const std::optional<StereoSnapshot>& stereo, int64_t now_ns) {
+  watchdog_.on_scan(now_ns);
   Decision d;
   d.sonar_seq = sonar.seq;
   if (auto bad = safety_.check_scan(sonar, now_ns)) {

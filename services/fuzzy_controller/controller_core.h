@@ -25,6 +25,7 @@
 #include "services/fuzzy_controller/fuzzy_engine.h"
 #include "services/fuzzy_controller/input_fusion.h"
 #include "services/fuzzy_controller/safety_policy.h"
+#include "services/fuzzy_controller/scan_watchdog.h"
 #include "services/fuzzy_controller/sensor_snapshot.h"
 
 namespace pmesh::fuzzy {
@@ -48,6 +49,7 @@ struct ControllerConfig {
   FusionConfig fusion;
   SafetyConfig safety;
   TurnHoldConfig turn_hold;
+  ScanWatchdogConfig watchdog;
 };
 
 struct Decision {
@@ -72,8 +74,19 @@ class ControllerCore {
   Decision step(const SonarSnapshot& sonar, const std::optional<StereoSnapshot>& stereo,
                 int64_t now_ns);
 
-  // A stop decided outside a step (no scan for too long, shutdown).
+  // A stop decided outside a step (no scan yet, shutdown).
   static Decision stop(std::string reason);
+
+  // The stale-sonar rule (ScanWatchdog): start() when the service starts, on_idle(now) whenever
+  // the loop wakes without a scan (at the latest at idle_deadline_ns()); a stop decision when no
+  // scan came for too long, repeated while the silence lasts. Every step() counts as a scan.
+  void start(int64_t now_ns) { watchdog_.start(now_ns); }
+  struct IdleStop {
+    Decision decision;
+    bool first = false;  // the first stop of this silence
+  };
+  std::optional<IdleStop> on_idle(int64_t now_ns);
+  int64_t idle_deadline_ns() const { return watchdog_.deadline_ns(); }
 
   const ControllerConfig& config() const { return config_; }
   FuzzyEngine& engine() { return engine_; }
@@ -86,6 +99,7 @@ class ControllerCore {
   ControllerConfig config_;
   InputFusion fusion_;
   SafetyPolicy safety_;
+  ScanWatchdog watchdog_;
   int held_turn_ = 0;  // the committed direction while blocked: +1 left, -1 right, 0 none
 };
 

@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <cstdio>
 #include <optional>
 #include <vector>
 
@@ -15,11 +14,10 @@
 #include "idl/runtime/idl_fields.h"
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
+#include "idl/service/executor.h"
 
 namespace pmesh::fuzzy {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 constexpr const char* kSource = "fuzzy-controller";
 
@@ -118,9 +116,37 @@ class Publisher {
 
 }  // namespace
 
+namespace {
+
+ControllerConfig with_scan_timeout(ControllerConfig config, double scan_timeout_s) {
+  config.watchdog.scan_timeout_s = scan_timeout_s;
+  return config;
+}
+
+// A deadline on the mesh clock (ns since the epoch), as a time on the loop's clock.
+EventLoop::TimePoint loop_time(int64_t deadline_ns) {
+  return EventLoop::Clock::now() + std::chrono::nanoseconds(deadline_ns - now_ns());
+}
+
+}  // namespace
+
 FuzzyControllerService::FuzzyControllerService(ServiceContext& context, ServiceConfig config,
                                                FuzzyEngine engine)
-    : context_(context), config_(std::move(config)), core_(std::move(engine), config_.controller) {}
+    : context_(context),
+      config_(std::move(config)),
+      core_(std::move(engine), with_scan_timeout(config_.controller, config_.scan_timeout_s)) {}
+
+void FuzzyControllerService::report(const Decision& d) {
+  // Log mode changes only, not every step.
+  if (d.mode != last_mode_ || (d.mode == Mode::Stopped && d.reason != last_reason_)) {
+    spdlog::info("mode {}: {}", to_string(d.mode), d.reason);
+    context_.set_state(d.mode == Mode::Normal || d.mode == Mode::Degraded ? pmesh_SERVICE_RUNNING
+                                                                          : pmesh_SERVICE_DEGRADED,
+                       std::string(to_string(d.mode)) + ": " + d.reason);
+    last_mode_ = d.mode;
+    last_reason_ = d.reason;
+  }
+}
 
 int FuzzyControllerService::run() {
   Participant& participant = context_.participant();
@@ -134,78 +160,57 @@ int FuzzyControllerService::run() {
                       .robot = config_.stereo_robot.empty() ? robot : config_.stereo_robot});
   }
   Publisher publisher(participant);
-
+  Executor executor;
   std::optional<StereoSnapshot> latest_stereo;
-  auto drain_stereo = [&] {
+  uint64_t steps = 0;
+
+  // The stale-sonar stop: the core says when it is due and what to send.
+  const EventLoop::TimerId idle =
+      executor.loop().add_deadline(EventLoop::kNever, [&](EventLoop::TimePoint) {
+        if (const auto stop = core_.on_idle(now_ns())) {
+          publisher.publish(stop->decision);
+          if (stop->first) {
+            spdlog::warn("{}: robot stopped", stop->decision.reason);
+            context_.set_state(pmesh_SERVICE_DEGRADED, "stopped: no SonarScan");
+            last_mode_ = Mode::Stopped;
+            last_reason_.clear();
+          }
+        }
+        return loop_time(core_.idle_deadline_ns());
+      });
+  auto take_stereo = [&] {
     if (!stereo) return;
     stereo->take_each([&](const pmesh_StereoObstacle& o, const dds_sample_info_t&) {
       latest_stereo = snapshot_of(o);
     });
   };
-
-  const auto timeout = from_seconds(config_.scan_timeout_s);
-  auto last_scan = Clock::now();
-  auto last_stop = Clock::time_point{};
-  Mode last_mode = Mode::Stopped;
-  std::string last_reason;
-  bool stale_reported = false;
-  uint64_t steps = 0;
-
-  auto report = [&](const Decision& d) {
-    // Log mode changes only, not every step.
-    if (d.mode != last_mode || (d.mode == Mode::Stopped && d.reason != last_reason)) {
-      spdlog::info("mode {}: {}", to_string(d.mode), d.reason);
-      context_.set_state(d.mode == Mode::Normal || d.mode == Mode::Degraded
-                             ? pmesh_SERVICE_RUNNING
-                             : pmesh_SERVICE_DEGRADED,
-                         std::string(to_string(d.mode)) + ": " + d.reason);
-      last_mode = d.mode;
-      last_reason = d.reason;
-    }
-  };
+  if (stereo)
+    executor.add_reader(*stereo, [&](const pmesh_StereoObstacle& o, const dds_sample_info_t&) {
+      latest_stereo = snapshot_of(o);
+    });
+  // Each scan is one step: read -> core -> write.
+  executor.add_reader(sonar, [&](const pmesh_SonarScan& scan, const dds_sample_info_t&) {
+    const int64_t received = now_ns();
+    take_stereo();  // the newest stereo result, as of this scan
+    const Decision d = core_.step(snapshot_of(scan), latest_stereo, received);
+    publisher.publish(d, received);
+    report(d);
+    spdlog::debug(
+        "scan {}: left {:.2f} right {:.2f} front {:.2f} ({}) -> fuzzy {:+.3f} {:+.3f} -> "
+        "{:+.3f} {:+.3f} {}: {}",
+        d.sonar_seq, d.inputs.left_front.value_m, d.inputs.right_front.value_m,
+        d.inputs.front.value_m, to_string(d.inputs.front.source), d.fuzzy_left_mps,
+        d.fuzzy_right_mps, d.left_mps, d.right_mps, to_string(d.mode), d.reason);
+    ++steps;
+    executor.loop().reschedule(idle, loop_time(core_.idle_deadline_ns()));
+  });
 
   // A stop right away: until the first scan nothing is known, and the robot must not move.
   publisher.publish(ControllerCore::stop("waiting for the first SonarScan"));
-  while (!context_.stop_requested()) {
-    const std::size_t n = sonar.take_each(
-        [&](const pmesh_SonarScan& scan, const dds_sample_info_t&) {
-          const int64_t received = now_ns();
-          drain_stereo();
-          const Decision d = core_.step(snapshot_of(scan), latest_stereo, received);
-          publisher.publish(d, received);
-          report(d);
-          spdlog::debug(
-              "scan {}: left {:.2f} right {:.2f} front {:.2f} ({}) -> fuzzy {:+.3f} {:+.3f} -> "
-              "{:+.3f} {:+.3f} {}: {}",
-              d.sonar_seq, d.inputs.left_front.value_m, d.inputs.right_front.value_m,
-              d.inputs.front.value_m, to_string(d.inputs.front.source), d.fuzzy_left_mps,
-              d.fuzzy_right_mps, d.left_mps, d.right_mps, to_string(d.mode), d.reason);
-          ++steps;
-        },
-        std::chrono::milliseconds(50));
-    const auto now = Clock::now();
-    if (n > 0) {
-      last_scan = now;
-      stale_reported = false;
-      continue;
-    }
-    drain_stereo();
-    // No scan for too long: stop, and keep saying so at the nominal control rate.
-    if (now - last_scan > timeout && now - last_stop >= std::chrono::milliseconds(100)) {
-      char reason[64];
-      std::snprintf(reason, sizeof reason, "no SonarScan for %.1f s", to_seconds(now - last_scan));
-      const Decision d = ControllerCore::stop(reason);
-      publisher.publish(d);
-      if (!stale_reported) {
-        spdlog::warn("no SonarScan for {:.1f} s: robot stopped", to_seconds(now - last_scan));
-        context_.set_state(pmesh_SERVICE_DEGRADED, "stopped: no SonarScan");
-        last_mode = Mode::Stopped;
-        last_reason.clear();
-        stale_reported = true;
-      }
-      last_stop = now;
-    }
-  }
+  core_.start(now_ns());
+  executor.loop().reschedule(idle, loop_time(core_.idle_deadline_ns()));
+  executor.spin();
+
   // The last command is a stop, and it is delivered before the process goes.
   publisher.publish(ControllerCore::stop("shutting down"));
   publisher.flush(std::chrono::seconds(1));

@@ -1,7 +1,8 @@
 // FuzzyControllerService: the DDS adapter around ControllerCore. It reads SonarScan (each scan
 // is one control step) and the latest StereoObstacle, and writes a WheelCommand and a
-// ControllerTrace per step. It stops the robot when no scan arrived for scan_timeout_s (and keeps
-// saying so at the control rate), and its last command on shutdown is a stop.
+// ControllerTrace per step, on the service loop (Executor): read -> core -> write. The core's
+// ScanWatchdog stops the robot when no scan arrived for scan_timeout_s (and keeps saying so at
+// the control rate); the last command on shutdown is a stop.
 #pragma once
 
 #include <string>
@@ -26,9 +27,14 @@ class FuzzyControllerService {
   int run();
 
  private:
+  // Logs and reports (heartbeat) mode changes, not every step.
+  void report(const Decision& d);
+
   ServiceContext& context_;
   ServiceConfig config_;
   ControllerCore core_;
+  Mode last_mode_ = Mode::Stopped;
+  std::string last_reason_;
 };
 
 }  // namespace pmesh::fuzzy

@@ -8,8 +8,8 @@
 //   - any fresh echo on an emergency sonar (default the forward ones, 2..5) nearer than
 //     emergency_stop_m overrides the fuzzy output with zero: mode emergency;
 //   - an engine output that is not finite or beyond max_wheel_mps is rejected: stopped.
-// The DDS adapter adds the checks that need a clock of their own (no SonarScan at all for a while,
-// shutdown).
+// No SonarScan at all for a while is ScanWatchdog's (through ControllerCore::on_idle); the DDS
+// adapter adds only the stop on shutdown.
 #pragma once
 
 #include <optional>

@@ -1,7 +1,7 @@
 // BridgeCore: everything sip-bridge does, without DDS. It runs the Session over a ByteLink, turns
-// each SIP into a sonar scan and a robot state (SI units, the core's own types, bridge_types.h), passes
-// WheelCommands through the CommandGate to the robot as VEL2, stops the robot when commands go
-// stale, and on shutdown stops the robot and sends CLOSE. The DDS adapter (SipBridge) only moves
+// each SIP into a sonar scan and a robot state (SI units, the core's own types, bridge_types.h),
+// passes WheelCommands through the CommandGate to the robot as VEL2, stops the robot when commands
+// go stale, and on shutdown stops the robot and sends CLOSE. The DDS adapter (SipBridge) only moves
 // samples between the mesh and this class.
 #pragma once
 
@@ -83,7 +83,7 @@ class BridgeCore {
   Odometry odometry_;
   SonarTracker sonar_;
   RobotStateData state_{};
-  SonarScanData scan_;  // reused for every SIP
+  SonarScanData scan_;   // reused for every SIP
   int64_t wall_ns_ = 0;  // the wall clock of the current tick
   LinkStatus published_link_ = LinkStatus::Disconnected;
   Clock::time_point last_state_publish_{};

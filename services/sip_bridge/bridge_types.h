@@ -12,13 +12,13 @@ namespace pmesh::sip_bridge {
 
 // One transducer's latest range (robot frame: x forward, y left).
 struct SonarReadingData {
-  int index = 0;           // transducer number, ARCOS numbering
-  float range_m = 0;       // equals the scan's max_range_m when there was no echo
-  bool echo = false;       // false when nothing was in range
-  float age_s = 0;         // seconds between the measurement and the scan's stamp
-  float x_m = 0;           // transducer position
+  int index = 0;      // transducer number, ARCOS numbering
+  float range_m = 0;  // equals the scan's max_range_m when there was no echo
+  bool echo = false;  // false when nothing was in range
+  float age_s = 0;    // seconds between the measurement and the scan's stamp
+  float x_m = 0;      // transducer position
   float y_m = 0;
-  float heading_rad = 0;   // beam axis, counter-clockwise from x
+  float heading_rad = 0;  // beam axis, counter-clockwise from x
 };
 
 // The sonar ring at one SIP.

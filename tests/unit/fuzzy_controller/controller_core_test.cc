@@ -143,3 +143,52 @@ TEST(ControllerCore, StopHasZeroWheelsAndTheReason) {
 
 }  // namespace
 }  // namespace pmesh::fuzzy
+
+namespace pmesh::fuzzy {
+namespace {
+
+constexpr int64_t kMs = 1'000'000;
+
+// The stale-sonar rule the service used to hold: no scan for longer than scan_timeout_s (from
+// start until the first scan) stops the robot, the stop is repeated every repeat_s, the first of
+// a silence is marked (logged once), and a scan ends the silence.
+TEST(ControllerCore, NoScanForTooLongStopsTheRobotAndRepeatsTheStop) {
+  ControllerCore core = make_core();
+  const int64_t t0 = testing::kNow - 2000 * kMs;
+  core.start(t0);
+  EXPECT_FALSE(core.on_idle(t0 + 500 * kMs));  // not longer than the 0.5 s timeout yet
+  EXPECT_EQ(core.idle_deadline_ns(), t0 + 500 * kMs + 1);
+
+  const auto first = core.on_idle(t0 + 600 * kMs);
+  ASSERT_TRUE(first);
+  EXPECT_TRUE(first->first);
+  EXPECT_EQ(first->decision.mode, Mode::Stopped);
+  EXPECT_EQ(first->decision.left_mps, 0.0);
+  EXPECT_EQ(first->decision.right_mps, 0.0);
+  EXPECT_EQ(first->decision.reason, "no SonarScan for 0.6 s");
+
+  EXPECT_FALSE(core.on_idle(t0 + 650 * kMs));  // repeated at 100 ms, not sooner
+  EXPECT_EQ(core.idle_deadline_ns(), t0 + 700 * kMs);
+  const auto again = core.on_idle(t0 + 700 * kMs);
+  ASSERT_TRUE(again);
+  EXPECT_FALSE(again->first);
+
+  // A scan ends the silence; the next one starts from it and is "first" again.
+  core.step(clear_scan(), std::nullopt, testing::kNow);
+  EXPECT_FALSE(core.on_idle(testing::kNow + 400 * kMs));
+  const auto later = core.on_idle(testing::kNow + 501 * kMs);
+  ASSERT_TRUE(later);
+  EXPECT_TRUE(later->first);
+}
+
+TEST(ControllerCore, ScanTimeoutIsConfigurable) {
+  ControllerConfig config;
+  config.watchdog.scan_timeout_s = 2.0;
+  ControllerCore core = make_core(config);
+  core.start(0);
+  EXPECT_FALSE(core.on_idle(1500 * kMs));
+  EXPECT_TRUE(core.on_idle(2100 * kMs));
+}
+
+}  // namespace
+}  // namespace pmesh::fuzzy

@@ -1,6 +1,6 @@
-// BridgeCore: SIPs become sonar scans and robot states in SI units (the core's own types); WheelCommands become VEL2 after
-// the gate; the watchdog stops the robot; shutdown stops it and closes the session. Fake robot
-// link, fake clocks, a recording sink.
+// BridgeCore: SIPs become sonar scans and robot states in SI units (the core's own types);
+// WheelCommands become VEL2 after the gate; the watchdog stops the robot; shutdown stops it and
+// closes the session. Fake robot link, fake clocks, a recording sink.
 #include "services/sip_bridge/bridge_core.h"
 
 #include <gtest/gtest.h>
