@@ -9,7 +9,9 @@
 //   on SIGINT/SIGTERM (ShutdownSignal) or stop()
 #pragma once
 
+#include <cstddef>
 #include <functional>
+#include <vector>
 
 #include "idl/runtime/reader.h"
 #include "idl/service/event_loop.h"
@@ -30,12 +32,16 @@ class Executor {
   Executor& operator=(const Executor&) = delete;
 
   // Calls fn(const T&, const dds_sample_info_t&) in the loop's thread for every sample the reader
-  // takes (its robot filter and loss accounting apply). The reader must outlive the executor's
-  // spin; the executor removes its listener when destroyed.
+  // takes (its robot filter and loss accounting apply), then after(n) once for the n samples of
+  // that wake-up when n > 0 (for a service that acts on the latest of a batch only). The reader
+  // must outlive the executor's spin; the executor removes its listener when destroyed.
   template <MeshSample T, typename Fn>
-  void add_reader(Reader<T>& reader, Fn fn) {
+  void add_reader(Reader<T>& reader, Fn fn, std::function<void(std::size_t)> after = {}) {
     EventLoop::Notifier notifier = loop_.add_notifier(
-        [&reader, fn = std::move(fn)](EventLoop::TimePoint) mutable { reader.take_each(fn); });
+        [&reader, fn = std::move(fn), after = std::move(after)](EventLoop::TimePoint) mutable {
+          const std::size_t n = reader.take_each(fn);
+          if (n > 0 && after) after(n);
+        });
     reader.on_data([notifier](Reader<T>&) mutable { notifier.notify(); });
     // Samples that arrived before the listener was set are taken on the first round.
     notifier.notify();

@@ -11,6 +11,7 @@
 #include "idl/runtime/idl_fields.h"
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
+#include "idl/service/executor.h"
 #include "services/stereo_depth/debug_images.h"
 #include "services/stereo_depth/frame_source.h"
 
@@ -132,35 +133,40 @@ int StereoDepthService::run_dds() {
                config_.camera.empty() ? "" : ", camera " + config_.camera);
   context_.set_state(pmesh_SERVICE_RUNNING, "waiting for frames");
   cv::Mat left, right;
-  while (!context_.stop_requested()) {
-    bool have = false;
-    uint64_t seq = 0;
-    int64_t stamp = 0;
-    std::string error;
-    Clock::time_point received;
-    reader.take_each(
-        [&](const pmesh_StereoFrame& f, const dds_sample_info_t&) {
-          if (!config_.camera.empty() && text_of(f.camera) != config_.camera) return;
-          received = Clock::now();
-          seq = f.seq;
-          stamp = f.stamp_ns;
-          try {
-            decode_stereo_frame(f, left, right);
-            have = true;
-            error.clear();
-          } catch (const std::exception& e) {
-            have = false;
-            error = e.what();
-          }
-        },
-        std::chrono::milliseconds(200));
-    if (!error.empty()) {
-      ++skipped_;
-      spdlog::error("StereoFrame {} skipped: {}", seq, error);
-      context_.set_state(pmesh_SERVICE_DEGRADED, "frame skipped: " + error);
-    }
-    if (have) handle(left, right, seq, stamp, received);
-  }
+  bool have = false;
+  uint64_t seq = 0;
+  int64_t stamp = 0;
+  std::string error;
+  Clock::time_point received;
+  // Every frame taken is decoded; of those taken at one wake-up only the latest is processed.
+  Executor executor;
+  executor.add_reader(
+      reader,
+      [&](const pmesh_StereoFrame& f, const dds_sample_info_t&) {
+        if (!config_.camera.empty() && text_of(f.camera) != config_.camera) return;
+        received = Clock::now();
+        seq = f.seq;
+        stamp = f.stamp_ns;
+        try {
+          decode_stereo_frame(f, left, right);
+          have = true;
+          error.clear();
+        } catch (const std::exception& e) {
+          have = false;
+          error = e.what();
+        }
+      },
+      [&](std::size_t) {
+        if (!error.empty()) {
+          ++skipped_;
+          spdlog::error("StereoFrame {} skipped: {}", seq, error);
+          context_.set_state(pmesh_SERVICE_DEGRADED, "frame skipped: " + error);
+          error.clear();
+        }
+        if (have) handle(left, right, seq, stamp, received);
+        have = false;
+      });
+  executor.spin();
   return 0;
 }
 
