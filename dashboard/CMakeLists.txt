@@ -1,8 +1,10 @@
 # dashboard/: pioneer-dashboard, the ncurses monitor of the mesh (see README.md).
 #
-#   pmesh_dashboard_core  the model, the widgets, the layout and the in-memory screen: no DDS calls,
-#                         unit-tested on their own (it links the topic types for their C structs)
-#   pmesh_dashboard_dds   the thin DDS adapter feeding the model
+#   pmesh_dashboard_core  the model, the widgets, the layout and the in-memory screen: no DDS (its
+#                         own sample types, mesh_samples.h; it links neither pmesh_types nor
+#                         Cyclone), unit-tested on its own
+#   pmesh_dashboard_dds   the thin DDS adapter feeding the model, with the conversions from the
+#                         topic types (mesh_conversion)
 #   pioneer-dashboard     the program: ncurses screen, keys, --once
 
 add_library(pmesh_dashboard_core
@@ -24,9 +26,8 @@ add_library(pmesh_dashboard_core
   widgets/topic_health_table.cc
   widgets/wheel_bars.cc)
 target_include_directories(pmesh_dashboard_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pmesh_dashboard_core PUBLIC pmesh_types)
 
-add_library(pmesh_dashboard_dds mesh_adapter.cc)
+add_library(pmesh_dashboard_dds mesh_adapter.cc mesh_conversion.cc)
 target_link_libraries(pmesh_dashboard_dds PUBLIC pmesh_dashboard_core pmesh_runtime)
 
 add_executable(pioneer-dashboard main.cc ncurses_screen.cc)

@@ -1,5 +1,6 @@
 #include "dashboard/mesh_adapter.h"
 
+#include "dashboard/mesh_conversion.h"
 #include "idl/runtime/clock.h"
 
 namespace pmesh::dashboard {
@@ -32,7 +33,7 @@ template <typename T>
 std::size_t MeshAdapter::drain(Reader<T>& reader, MeshTopic topic) {
   const int64_t now = now_ns();
   const std::size_t n = reader.take_each([&](const T& sample, const dds_sample_info_t& info) {
-    model_.on_sample(sample, now, info.publication_handle);
+    model_.on_sample(from_idl(sample), now, info.publication_handle);
   });
   const ReaderStatus status = reader.status();
   model_.on_reader_counters(topic, ReaderCounters{status.matched_writers, status.deadline_missed});

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "idl/runtime/idl_fields.h"
 
 namespace pmesh::dashboard {
 namespace {
@@ -70,14 +69,14 @@ MeshModel::RobotRecord& MeshModel::record(std::string_view robot, MeshTopic topi
   return it->second;
 }
 
-void MeshModel::on_sample(const pmesh_SonarScan& s, int64_t received_ns, uint64_t writer_id) {
+void MeshModel::on_sample(const SonarScanSample& s, int64_t received_ns, uint64_t writer_id) {
   auto& r =
-      record(text_of(s.robot), MeshTopic::SonarScan, writer_id, s.seq, s.stamp_ns, received_ns);
+      record(s.robot, MeshTopic::SonarScan, writer_id, s.seq, s.stamp_ns, received_ns);
   SonarData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.min_range_m = finite(s.min_range_m);
   d.max_range_m = finite(s.max_range_m);
-  for (const auto& reading : elements_of(s.readings)) {
+  for (const auto& reading : s.readings) {
     d.beams.push_back(
         {reading.index, finite(reading.range_m), reading.echo, finite(reading.heading_rad)});
   }
@@ -86,8 +85,8 @@ void MeshModel::on_sample(const pmesh_SonarScan& s, int64_t received_ns, uint64_
   r.sonar = std::move(d);
 }
 
-void MeshModel::on_sample(const pmesh_StereoObstacle& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(text_of(s.robot), MeshTopic::StereoObstacle, writer_id, s.seq, s.stamp_ns,
+void MeshModel::on_sample(const StereoObstacleSample& s, int64_t received_ns, uint64_t writer_id) {
+  auto& r = record(s.robot, MeshTopic::StereoObstacle, writer_id, s.seq, s.stamp_ns,
                    received_ns);
   StereoData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
@@ -101,8 +100,8 @@ void MeshModel::on_sample(const pmesh_StereoObstacle& s, int64_t received_ns, ui
   r.stereo = d;
 }
 
-void MeshModel::on_sample(const pmesh_ControllerTrace& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(text_of(s.robot), MeshTopic::ControllerTrace, writer_id, s.seq, s.stamp_ns,
+void MeshModel::on_sample(const ControllerTraceSample& s, int64_t received_ns, uint64_t writer_id) {
+  auto& r = record(s.robot, MeshTopic::ControllerTrace, writer_id, s.seq, s.stamp_ns,
                    received_ns);
   TraceData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
@@ -117,26 +116,26 @@ void MeshModel::on_sample(const pmesh_ControllerTrace& s, int64_t received_ns, u
   d.left_mps = finite(s.left_mps);
   d.right_mps = finite(s.right_mps);
   d.mode = s.mode;
-  d.reason = std::string(text_of(s.reason));
+  d.reason = s.reason;
   d.inference_time_s = finite(s.inference_time_s);
   r.front.add(received_ns, d.front_m);
   r.trace = std::move(d);
 }
 
-void MeshModel::on_sample(const pmesh_WheelCommand& s, int64_t received_ns, uint64_t writer_id) {
+void MeshModel::on_sample(const WheelCommandSample& s, int64_t received_ns, uint64_t writer_id) {
   auto& r =
-      record(text_of(s.robot), MeshTopic::WheelCommand, writer_id, s.seq, s.stamp_ns, received_ns);
+      record(s.robot, MeshTopic::WheelCommand, writer_id, s.seq, s.stamp_ns, received_ns);
   CommandData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.left_mps = finite(s.left_mps);
   d.right_mps = finite(s.right_mps);
-  d.source = std::string(text_of(s.source));
+  d.source = s.source;
   r.command = std::move(d);
 }
 
-void MeshModel::on_sample(const pmesh_RobotState& s, int64_t received_ns, uint64_t writer_id) {
+void MeshModel::on_sample(const RobotStateSample& s, int64_t received_ns, uint64_t writer_id) {
   auto& r =
-      record(text_of(s.robot), MeshTopic::RobotState, writer_id, s.seq, s.stamp_ns, received_ns);
+      record(s.robot, MeshTopic::RobotState, writer_id, s.seq, s.stamp_ns, received_ns);
   StateData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.link = s.link;
@@ -165,9 +164,9 @@ void MeshModel::on_sample(const pmesh_RobotState& s, int64_t received_ns, uint64
   r.state = d;
 }
 
-void MeshModel::on_sample(const pmesh_SimTruth& s, int64_t received_ns, uint64_t writer_id) {
+void MeshModel::on_sample(const SimTruthSample& s, int64_t received_ns, uint64_t writer_id) {
   auto& r =
-      record(text_of(s.robot), MeshTopic::SimTruth, writer_id, s.seq, s.stamp_ns, received_ns);
+      record(s.robot, MeshTopic::SimTruth, writer_id, s.seq, s.stamp_ns, received_ns);
   TruthData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.sim_time_s = std::isfinite(s.sim_time_s) ? s.sim_time_s : 0.0;
@@ -183,15 +182,15 @@ void MeshModel::on_sample(const pmesh_SimTruth& s, int64_t received_ns, uint64_t
   r.truth = d;
 }
 
-void MeshModel::on_sample(const pmesh_ServiceStatus& s, int64_t received_ns, uint64_t writer_id) {
+void MeshModel::on_sample(const ServiceStatusSample& s, int64_t received_ns, uint64_t writer_id) {
   auto& r =
-      record(text_of(s.robot), MeshTopic::ServiceStatus, writer_id, s.seq, s.stamp_ns, received_ns);
+      record(s.robot, MeshTopic::ServiceStatus, writer_id, s.seq, s.stamp_ns, received_ns);
   ServiceData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
-  d.service = std::string(text_of(s.service));
-  d.host = std::string(text_of(s.host));
-  d.version = std::string(text_of(s.version));
-  d.message = std::string(text_of(s.message));
+  d.service = s.service;
+  d.host = s.host;
+  d.version = s.version;
+  d.message = s.message;
   d.pid = s.pid;
   d.state = s.state;
   d.uptime_s = std::isfinite(s.uptime_s) ? s.uptime_s : 0.0;
@@ -250,7 +249,7 @@ RobotView MeshModel::view(const std::string& robot, int64_t now_ns) const {
   for (const auto& [name, s] : r.services) {
     ServiceData d = s;
     age(d.fresh, now_ns, kServiceGoneAfterS);
-    d.alive = !d.fresh.stale && d.state != pmesh_SERVICE_STOPPED;
+    d.alive = !d.fresh.stale && d.state != ServiceState::Stopped;
     v.services.push_back(std::move(d));
   }
   for (std::size_t i = 0; i < kTopicCount; ++i) {

@@ -1,6 +1,7 @@
 // MeshModel: what the mesh has said, grouped by robot. The DDS adapter hands it every sample it
-// takes (any robot) with the time it took it, and the readers' status counters; the dashboard
-// asks it for a RobotView of one robot at a given time. No DDS here: tests feed it directly.
+// takes (any robot, converted to the dashboard's own sample types, mesh_samples.h) with the time
+// it took it, and the readers' status counters; the dashboard asks it for a RobotView of one
+// robot at a given time. No DDS here: tests feed it directly.
 #pragma once
 
 #include <cstdint>
@@ -8,14 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "ControllerTrace.h"
-#include "RobotState.h"
-#include "ServiceStatus.h"
-#include "SimTruth.h"
-#include "SonarScan.h"
-#include "StereoObstacle.h"
-#include "WheelCommand.h"
 #include "dashboard/history.h"
+#include "dashboard/mesh_samples.h"
 #include "dashboard/robot_view.h"
 #include "dashboard/topic_health.h"
 
@@ -31,13 +26,13 @@ class MeshModel {
  public:
   // `writer_id` names the writer the sample came from (the DDS publication handle), so that
   // sequence gaps are counted per writer.
-  void on_sample(const pmesh_SonarScan& s, int64_t received_ns, uint64_t writer_id = 0);
-  void on_sample(const pmesh_StereoObstacle& s, int64_t received_ns, uint64_t writer_id = 0);
-  void on_sample(const pmesh_ControllerTrace& s, int64_t received_ns, uint64_t writer_id = 0);
-  void on_sample(const pmesh_WheelCommand& s, int64_t received_ns, uint64_t writer_id = 0);
-  void on_sample(const pmesh_RobotState& s, int64_t received_ns, uint64_t writer_id = 0);
-  void on_sample(const pmesh_SimTruth& s, int64_t received_ns, uint64_t writer_id = 0);
-  void on_sample(const pmesh_ServiceStatus& s, int64_t received_ns, uint64_t writer_id = 0);
+  void on_sample(const SonarScanSample& s, int64_t received_ns, uint64_t writer_id = 0);
+  void on_sample(const StereoObstacleSample& s, int64_t received_ns, uint64_t writer_id = 0);
+  void on_sample(const ControllerTraceSample& s, int64_t received_ns, uint64_t writer_id = 0);
+  void on_sample(const WheelCommandSample& s, int64_t received_ns, uint64_t writer_id = 0);
+  void on_sample(const RobotStateSample& s, int64_t received_ns, uint64_t writer_id = 0);
+  void on_sample(const SimTruthSample& s, int64_t received_ns, uint64_t writer_id = 0);
+  void on_sample(const ServiceStatusSample& s, int64_t received_ns, uint64_t writer_id = 0);
   void on_reader_counters(MeshTopic topic, const ReaderCounters& counters);
 
   // Zeroes every counter (received, lost, deadline misses, rates); the latest samples stay.

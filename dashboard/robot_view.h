@@ -10,11 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "ControllerTrace.h"
-#include "RobotState.h"
-#include "ServiceStatus.h"
-
 namespace pmesh::dashboard {
+
+// The dashboard's own copies of the mesh's enums (the adapter maps the topic types' values to
+// these, in mesh_conversion.cc).
+enum class InputSource { None, Sonar, Stereo };
+enum class ControllerMode { Normal, Degraded, Stopped, Emergency };
+enum class LinkStatus { Disconnected, Connecting, Connected, Reconnecting };
+enum class ServiceState { Starting, Running, Degraded, Stopping, Stopped };
 
 // The topics the dashboard follows, in the order the health table lists them.
 enum class MeshTopic {
@@ -72,14 +75,14 @@ struct TraceData {
   float left_front_m = 0;
   float right_front_m = 0;
   float front_m = 0;
-  pmesh_InputSource left_front_source = pmesh_SOURCE_NONE;
-  pmesh_InputSource right_front_source = pmesh_SOURCE_NONE;
-  pmesh_InputSource front_source = pmesh_SOURCE_NONE;
+  InputSource left_front_source = InputSource::None;
+  InputSource right_front_source = InputSource::None;
+  InputSource front_source = InputSource::None;
   float fuzzy_left_mps = 0;
   float fuzzy_right_mps = 0;
   float left_mps = 0;
   float right_mps = 0;
-  pmesh_ControllerMode mode = pmesh_MODE_STOPPED;
+  ControllerMode mode = ControllerMode::Stopped;
   std::string reason;
   float inference_time_s = 0;
 };
@@ -93,7 +96,7 @@ struct CommandData {
 
 struct StateData {
   Freshness fresh;
-  pmesh_LinkStatus link = pmesh_LINK_DISCONNECTED;
+  LinkStatus link = LinkStatus::Disconnected;
   double x_m = 0;
   double y_m = 0;
   double theta_rad = 0;
@@ -137,7 +140,7 @@ struct ServiceData {
   std::string version;
   std::string message;
   int32_t pid = 0;
-  pmesh_ServiceState state = pmesh_SERVICE_STARTING;
+  ServiceState state = ServiceState::Starting;
   double uptime_s = 0;
   bool alive = false;  // a heartbeat within kServiceGoneAfterS and not STOPPED
 };

@@ -78,57 +78,57 @@ std::string sparkline(const std::vector<float>& values, float lo, float hi) {
   return out;
 }
 
-const char* mode_name(pmesh_ControllerMode mode) {
+const char* mode_name(ControllerMode mode) {
   switch (mode) {
-    case pmesh_MODE_NORMAL:
+    case ControllerMode::Normal:
       return "NORMAL";
-    case pmesh_MODE_DEGRADED:
+    case ControllerMode::Degraded:
       return "DEGRADED";
-    case pmesh_MODE_STOPPED:
+    case ControllerMode::Stopped:
       return "STOPPED";
-    case pmesh_MODE_EMERGENCY:
+    case ControllerMode::Emergency:
       return "EMERGENCY";
   }
   return "UNKNOWN";
 }
 
-const char* source_name(pmesh_InputSource source) {
+const char* source_name(InputSource source) {
   switch (source) {
-    case pmesh_SOURCE_NONE:
+    case InputSource::None:
       return "none";
-    case pmesh_SOURCE_SONAR:
+    case InputSource::Sonar:
       return "sonar";
-    case pmesh_SOURCE_STEREO:
+    case InputSource::Stereo:
       return "stereo";
   }
   return "?";
 }
 
-const char* link_name(pmesh_LinkStatus link) {
+const char* link_name(LinkStatus link) {
   switch (link) {
-    case pmesh_LINK_DISCONNECTED:
+    case LinkStatus::Disconnected:
       return "DISCONNECTED";
-    case pmesh_LINK_CONNECTING:
+    case LinkStatus::Connecting:
       return "CONNECTING";
-    case pmesh_LINK_CONNECTED:
+    case LinkStatus::Connected:
       return "CONNECTED";
-    case pmesh_LINK_RECONNECTING:
+    case LinkStatus::Reconnecting:
       return "RECONNECTING";
   }
   return "UNKNOWN";
 }
 
-const char* state_name(pmesh_ServiceState state) {
+const char* state_name(ServiceState state) {
   switch (state) {
-    case pmesh_SERVICE_STARTING:
+    case ServiceState::Starting:
       return "STARTING";
-    case pmesh_SERVICE_RUNNING:
+    case ServiceState::Running:
       return "RUNNING";
-    case pmesh_SERVICE_DEGRADED:
+    case ServiceState::Degraded:
       return "DEGRADED";
-    case pmesh_SERVICE_STOPPING:
+    case ServiceState::Stopping:
       return "STOPPING";
-    case pmesh_SERVICE_STOPPED:
+    case ServiceState::Stopped:
       return "STOPPED";
   }
   return "UNKNOWN";

@@ -6,9 +6,6 @@
 #include <string_view>
 #include <vector>
 
-#include "ControllerTrace.h"
-#include "RobotState.h"
-#include "ServiceStatus.h"
 #include "dashboard/canvas.h"
 #include "dashboard/robot_view.h"
 
@@ -38,10 +35,10 @@ std::string bar(float value, float full_scale, int width);
 // One character per value, from "_.-~=+*#" (low to high) between lo and hi.
 std::string sparkline(const std::vector<float>& values, float lo, float hi);
 
-const char* mode_name(pmesh_ControllerMode mode);
-const char* source_name(pmesh_InputSource source);
-const char* link_name(pmesh_LinkStatus link);
-const char* state_name(pmesh_ServiceState state);
+const char* mode_name(ControllerMode mode);
+const char* source_name(InputSource source);
+const char* link_name(LinkStatus link);
+const char* state_name(ServiceState state);
 
 // "0.42" for a range; "far" when there was no echo.
 std::string range_text(const SonarBeam& beam);

@@ -5,22 +5,22 @@
 namespace pmesh::dashboard {
 namespace {
 
-Attr mode_attr(pmesh_ControllerMode mode, bool stale) {
+Attr mode_attr(ControllerMode mode, bool stale) {
   if (stale) return Attr::Dim;
   switch (mode) {
-    case pmesh_MODE_NORMAL:
+    case ControllerMode::Normal:
       return Attr::Good;
-    case pmesh_MODE_DEGRADED:
+    case ControllerMode::Degraded:
       return Attr::Warn;
     default:
       return Attr::Alarm;
   }
 }
 
-void input_row(Canvas& canvas, int row, const char* name, float metres, pmesh_InputSource source,
+void input_row(Canvas& canvas, int row, const char* name, float metres, InputSource source,
                bool stale) {
   canvas.put(row, 0, name, Attr::Normal);
-  if (source == pmesh_SOURCE_NONE) {
+  if (source == InputSource::None) {
     canvas.put(row, 13, "  --   m  none (missing)", stale ? Attr::Dim : Attr::Alarm);
     return;
   }

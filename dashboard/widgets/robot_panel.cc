@@ -12,14 +12,14 @@ double degrees(double rad) {
   return rad * 180.0 / std::numbers::pi;
 }
 
-Attr link_attr(pmesh_LinkStatus link, bool stale) {
+Attr link_attr(LinkStatus link, bool stale) {
   if (stale) return Attr::Alarm;
   switch (link) {
-    case pmesh_LINK_CONNECTED:
+    case LinkStatus::Connected:
       return Attr::Good;
-    case pmesh_LINK_CONNECTING:
+    case LinkStatus::Connecting:
       return Attr::Notice;
-    case pmesh_LINK_RECONNECTING:
+    case LinkStatus::Reconnecting:
       return Attr::Warn;
     default:
       return Attr::Alarm;

@@ -11,8 +11,8 @@ void draw_rows(Canvas& canvas, const std::vector<ServiceData>& services) {
   for (const ServiceData& s : services) {
     canvas.put(row, 0, s.service, s.alive ? Attr::Normal : Attr::Dim);
     canvas.put(row, 19, s.alive ? "alive" : "GONE", s.alive ? Attr::Good : Attr::Alarm);
-    const Attr state_attr = s.state == pmesh_SERVICE_RUNNING    ? Attr::Normal
-                            : s.state == pmesh_SERVICE_STARTING ? Attr::Notice
+    const Attr state_attr = s.state == ServiceState::Running    ? Attr::Normal
+                            : s.state == ServiceState::Starting ? Attr::Notice
                                                                 : Attr::Warn;
     canvas.put(row, 25, internal::state_name(s.state), s.alive ? state_attr : Attr::Dim);
     canvas.put(row, 34, internal::format("%4.1fs", s.fresh.age_s),

@@ -1,5 +1,6 @@
-// Cost of one dashboard frame without DDS or a terminal: ingesting a robot's samples, building
-// its view, and drawing the whole layout into a 100x30 TextScreen.
+// Cost of one dashboard frame without DDS or a terminal: ingesting a robot's samples (the
+// dashboard's own sample types, as the adapter hands them over), building its view, and drawing
+// the whole layout into a 100x30 TextScreen.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -8,7 +9,6 @@
 #include "dashboard/layout.h"
 #include "dashboard/mesh_model.h"
 #include "dashboard/text_screen.h"
-#include "idl/runtime/idl_fields.h"
 
 namespace pmesh::dashboard {
 namespace {
@@ -18,34 +18,33 @@ constexpr int64_t kT0 = 1'700'000'000 * kSecond;
 
 void feed(MeshModel& model, int i) {
   const int64_t t = kT0 + i * kSecond / 10;
-  std::vector<pmesh_SonarReading> readings(8);
+  SonarScanSample scan;
+  scan.readings.resize(8);
   for (int b = 0; b < 8; ++b) {
-    readings[static_cast<std::size_t>(b)].index = static_cast<uint8_t>(b);
-    readings[static_cast<std::size_t>(b)].range_m = 1.5f + std::sin(static_cast<float>(i + b));
-    readings[static_cast<std::size_t>(b)].echo = true;
+    scan.readings[static_cast<std::size_t>(b)].index = b;
+    scan.readings[static_cast<std::size_t>(b)].range_m = 1.5f + std::sin(static_cast<float>(i + b));
+    scan.readings[static_cast<std::size_t>(b)].echo = true;
   }
-  pmesh_SonarScan scan{};
-  set_text(scan.robot, "bench");
+  scan.robot = "bench";
   scan.seq = static_cast<uint64_t>(i + 1);
   scan.stamp_ns = t;
   scan.max_range_m = 5;
-  borrow_into(scan.readings, std::span(readings));
   model.on_sample(scan, t);
-  pmesh_RobotState state{};
-  set_text(state.robot, "bench");
+  RobotStateSample state;
+  state.robot = "bench";
   state.seq = static_cast<uint64_t>(i + 1);
   state.stamp_ns = t;
   state.v_left_mps = 0.3f;
   model.on_sample(state, t);
-  pmesh_ControllerTrace trace{};
-  set_text(trace.robot, "bench");
+  ControllerTraceSample trace;
+  trace.robot = "bench";
   trace.seq = static_cast<uint64_t>(i + 1);
   trace.stamp_ns = t;
   trace.front_m = 2.0f;
   model.on_sample(trace, t);
-  pmesh_ServiceStatus status{};
-  set_text(status.robot, "bench");
-  set_text(status.service, "sip-bridge");
+  ServiceStatusSample status;
+  status.robot = "bench";
+  status.service = "sip-bridge";
   status.seq = static_cast<uint64_t>(i + 1);
   status.stamp_ns = t;
   model.on_sample(status, t);

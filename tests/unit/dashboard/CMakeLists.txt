@@ -4,4 +4,4 @@ pmesh_add_unit_test(dashboard_test
     mesh_model_test.cc
     widgets_test.cc
     layout_test.cc
-  LIBS pmesh_dashboard_core pmesh_runtime)
+  LIBS pmesh_dashboard_core)

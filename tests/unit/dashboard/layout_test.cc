@@ -22,12 +22,12 @@ void feed_everything(MeshModel& model, const std::string& robot, int64_t t = kT0
   testing::SonarSample scan(robot, kRanges, 1, t);
   model.on_sample(scan.scan, t);
   model.on_sample(testing::stereo_obstacle(robot, 1.87f, 1, t), t);
-  model.on_sample(testing::controller_trace(robot, pmesh_MODE_NORMAL, 1, t), t);
+  model.on_sample(testing::controller_trace(robot, ControllerMode::Normal, 1, t), t);
   model.on_sample(testing::wheel_command(robot, 0.35f, 0.30f, 1, t), t);
   model.on_sample(testing::robot_state(robot, 0.33f, 0.29f, 1, t), t);
   for (const char* s :
        {"pioneer-sim", "sip-bridge", "stereo-depth", "fuzzy-controller", "pioneer-dashboard"}) {
-    model.on_sample(testing::service_status(robot, s, pmesh_SERVICE_RUNNING, 1, t), t);
+    model.on_sample(testing::service_status(robot, s, ServiceState::Running, 1, t), t);
   }
 }
 

@@ -116,8 +116,8 @@ TEST(MeshModel, ResetZeroesCountersButKeepsTheLatestSamples) {
 
 TEST(MeshModel, ServiceIsGoneAfterThreeSilentSecondsOrWhenStopped) {
   MeshModel model;
-  model.on_sample(testing::service_status("r", "sip-bridge", pmesh_SERVICE_RUNNING, 1, kT0), kT0);
-  model.on_sample(testing::service_status("r", "fuzzy-controller", pmesh_SERVICE_STOPPED, 1, kT0),
+  model.on_sample(testing::service_status("r", "sip-bridge", ServiceState::Running, 1, kT0), kT0);
+  model.on_sample(testing::service_status("r", "fuzzy-controller", ServiceState::Stopped, 1, kT0),
                   kT0);
   const RobotView now = model.view("r", kT0 + kSecond);
   ASSERT_EQ(now.services.size(), 2u);
@@ -133,7 +133,7 @@ TEST(MeshModel, KeepsQuarterSecondHistoriesOfFrontDistanceAndWheelSpeeds) {
   MeshModel model;
   for (int i = 0; i < 20; ++i) {  // 10 Hz for 2 s: 8 quarter-second points
     const int64_t t = kT0 + i * kSecond / 10;
-    auto trace = testing::controller_trace("r", pmesh_MODE_NORMAL, static_cast<uint64_t>(i + 1), t);
+    auto trace = testing::controller_trace("r", ControllerMode::Normal, static_cast<uint64_t>(i + 1), t);
     trace.front_m = static_cast<float>(i);
     model.on_sample(trace, t);
     model.on_sample(testing::robot_state("r", 0.1f * static_cast<float>(i), -0.2f,

@@ -133,7 +133,7 @@ TEST(WheelBars, MarksStaleCommandsStale) {
 
 TEST(ControllerPanel, ShowsModeAndTheThreeInputsWithTheirSources) {
   MeshModel model;
-  model.on_sample(testing::controller_trace("c", pmesh_MODE_DEGRADED, 1, kT0), kT0);
+  model.on_sample(testing::controller_trace("c", ControllerMode::Degraded, 1, kT0), kT0);
   const TextScreen screen = draw(ControllerPanel(), model.view("c", kT0), 6, 44);
   SCOPED_TRACE(screen.text());
   const auto mode = screen.find("DEGRADED");
@@ -174,11 +174,11 @@ TEST(RobotPanel, ShowsOdometryAndLink) {
 
 TEST(ServicesPanel, ShowsAliveAndGoneServices) {
   MeshModel model;
-  model.on_sample(testing::service_status("s", "sip-bridge", pmesh_SERVICE_RUNNING, 1, kT0), kT0);
+  model.on_sample(testing::service_status("s", "sip-bridge", ServiceState::Running, 1, kT0), kT0);
   model.on_sample(
-      testing::service_status("s", "stereo-depth", pmesh_SERVICE_RUNNING, 1, kT0 - 4 * kSecond),
+      testing::service_status("s", "stereo-depth", ServiceState::Running, 1, kT0 - 4 * kSecond),
       kT0);
-  model.on_sample(testing::service_status("s", "fuzzy-controller", pmesh_SERVICE_STOPPED, 1, kT0),
+  model.on_sample(testing::service_status("s", "fuzzy-controller", ServiceState::Stopped, 1, kT0),
                   kT0);
   const TextScreen screen = draw(ServicesPanel(), model.view("s", kT0), 4, 60);
   SCOPED_TRACE(screen.text());
@@ -219,7 +219,7 @@ TEST(Sparklines, ShowTheLatestValueAndOneCharacterPerPoint) {
   MeshModel model;
   for (int i = 0; i < 8; ++i) {
     const int64_t t = kT0 + i * kSecond / 4;
-    auto trace = testing::controller_trace("k", pmesh_MODE_NORMAL, static_cast<uint64_t>(i + 1), t);
+    auto trace = testing::controller_trace("k", ControllerMode::Normal, static_cast<uint64_t>(i + 1), t);
     trace.front_m = i < 4 ? 0.0f : 2.0f;
     model.on_sample(trace, t);
   }
