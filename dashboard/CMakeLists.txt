@@ -28,7 +28,7 @@ add_library(pmesh_dashboard_core
 target_include_directories(pmesh_dashboard_core PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(pmesh_dashboard_dds mesh_adapter.cc mesh_conversion.cc)
-target_link_libraries(pmesh_dashboard_dds PUBLIC pmesh_dashboard_core pmesh_runtime)
+target_link_libraries(pmesh_dashboard_dds PUBLIC pmesh_dashboard_core pmesh_runtime pmesh_service)
 
 add_executable(pioneer-dashboard main.cc ncurses_screen.cc)
 target_link_libraries(pioneer-dashboard PRIVATE pmesh_dashboard_dds pmesh_service pmesh_curses)

@@ -3,6 +3,7 @@
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/null_sink.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -15,6 +16,7 @@
 #include "dashboard/ncurses_screen.h"
 #include "dashboard/text_screen.h"
 #include "idl/runtime/clock.h"
+#include "idl/service/executor.h"
 #include "idl/service/service_context.h"
 
 namespace {
@@ -43,15 +45,18 @@ void move_logging_off_the_terminal(const std::string& log_file) {
   }
 }
 
-int run_once(pmesh::ServiceContext& ctx, pmesh::dashboard::MeshAdapter& adapter,
-             Dashboard& dashboard, const Options& options) {
+int run_once(pmesh::dashboard::MeshAdapter& adapter, Dashboard& dashboard, const Options& options) {
   // Long enough for discovery and for transient-local samples to arrive, and for a rate.
-  const auto until = std::chrono::steady_clock::now() + pmesh::from_seconds(options.once_wait_s);
-  while (std::chrono::steady_clock::now() < until && !ctx.stop_requested()) {
-    adapter.poll();
-    ctx.wait_for(50ms);
-  }
-  adapter.poll();
+  pmesh::Executor executor;
+  adapter.attach(executor);
+  executor.loop().add_deadline(
+      pmesh::EventLoop::Clock::now() + pmesh::from_seconds(options.once_wait_s),
+      [&](pmesh::EventLoop::TimePoint) {
+        executor.stop();
+        return pmesh::EventLoop::kNever;
+      });
+  executor.spin();  // until --once-wait passed or shutdown was asked for
+  adapter.update_counters();
   pmesh::dashboard::TextScreen screen(options.height, options.width);
   dashboard.render(screen, pmesh::now_ns());
   std::string text = screen.text();
@@ -62,41 +67,55 @@ int run_once(pmesh::ServiceContext& ctx, pmesh::dashboard::MeshAdapter& adapter,
   return 0;
 }
 
-int run_interactive(pmesh::ServiceContext& ctx, pmesh::dashboard::MeshAdapter& adapter,
-                    Dashboard& dashboard, const Options& options) {
+// The service loop: samples go to the model as they arrive, a frame is drawn every 1/--refresh
+// seconds and after a key that asks for it, keys are read when the terminal has them.
+int run_interactive(pmesh::dashboard::MeshAdapter& adapter, Dashboard& dashboard,
+                    const Options& options) {
   pmesh::dashboard::NcursesScreen screen;
   move_logging_off_the_terminal(options.log_file);
+  pmesh::Executor executor;
+  adapter.attach(executor);
+  auto draw = [&] {
+    dashboard.render(screen, pmesh::now_ns());
+    screen.flush();
+  };
+  // Every key ncurses has (a resize is reported as one); true when the frame must be redrawn.
+  auto handle_keys = [&] {
+    bool dirty = false;
+    while (const auto key = screen.read_key(0ms)) {
+      if (*key == pmesh::dashboard::NcursesScreen::kResized) {
+        dirty = true;
+        continue;
+      }
+      const auto result = dashboard.handle_key(*key, pmesh::now_ns());
+      if (result == Dashboard::KeyResult::Quit) {
+        executor.stop();
+        return false;
+      }
+      if (result == Dashboard::KeyResult::Redraw) dirty = true;
+    }
+    return dirty;
+  };
   const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(1.0 / options.refresh_hz));
-  auto next = std::chrono::steady_clock::now();
-  bool dirty = true;
-  while (!ctx.stop_requested()) {
-    const auto now = std::chrono::steady_clock::now();
-    if (now >= next) {
-      adapter.poll();
-      dirty = true;
-      next += period;
-      if (next < now) next = now + period;  // fell behind (suspended): do not catch up in a burst
-    }
-    if (dirty) {
-      dashboard.render(screen, pmesh::now_ns());
-      screen.flush();
-      dirty = false;
-    }
-    // Wake for the next frame, a key, or at least every quarter second to notice a stop request.
-    auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(
-        next - std::chrono::steady_clock::now());
-    wait = std::clamp(wait, 0ms, 250ms);
-    const auto key = screen.read_key(wait);
-    if (!key) continue;
-    if (*key == pmesh::dashboard::NcursesScreen::kResized) {
-      dirty = true;
-      continue;
-    }
-    const auto result = dashboard.handle_key(*key, pmesh::now_ns());
-    if (result == Dashboard::KeyResult::Quit) break;
-    if (result == Dashboard::KeyResult::Redraw) dirty = true;
-  }
+  executor.loop().add_periodic(period, [&](pmesh::EventLoop::TimePoint) {
+    handle_keys();
+    if (executor.loop().stopped()) return;
+    adapter.update_counters();
+    draw();
+  });
+  // A resize can come as no key (another thread may take SIGWINCH): read_key checks the size, at
+  // least every quarter second whatever --refresh is.
+  executor.loop().add_periodic(250ms, [&](pmesh::EventLoop::TimePoint) {
+    if (handle_keys()) draw();
+  });
+  executor.loop().add_fd([] { return STDIN_FILENO; },
+                         [&](pmesh::EventLoop::TimePoint) {
+                           if (handle_keys()) draw();
+                         });
+  adapter.update_counters();
+  draw();
+  executor.spin();
   return 0;
 }
 
@@ -129,7 +148,7 @@ int main(int argc, char** argv) {
     pmesh::dashboard::MeshModel model;
     pmesh::dashboard::MeshAdapter adapter(ctx.participant(), model);
     Dashboard dashboard(model, common.robot, common.domain);
-    return options.once ? run_once(ctx, adapter, dashboard, options)
-                        : run_interactive(ctx, adapter, dashboard, options);
+    return options.once ? run_once(adapter, dashboard, options)
+                        : run_interactive(adapter, dashboard, options);
   });
 }

@@ -6,8 +6,8 @@
 namespace pmesh::dashboard {
 namespace {
 
-// The reader side of the topic's profile, keeping more than the last sample: at the dashboard's
-// few polls a second, keep-last-1 would drop samples between polls and count them as lost.
+// The reader side of the topic's profile, keeping more than the last sample: while the loop draws
+// a frame, keep-last-1 would drop samples that arrive meanwhile and count them as lost.
 // History depth is the reader's own business; it does not affect matching.
 template <typename T>
 ReaderOptions deep(Participant& participant) {
@@ -30,21 +30,36 @@ MeshAdapter::MeshAdapter(Participant& participant, MeshModel& model)
       status_(participant, deep<pmesh_ServiceStatus>(participant)) {}
 
 template <typename T>
-std::size_t MeshAdapter::drain(Reader<T>& reader, MeshTopic topic) {
-  const int64_t now = now_ns();
-  const std::size_t n = reader.take_each([&](const T& sample, const dds_sample_info_t& info) {
-    model_.on_sample(from_idl(sample), now, info.publication_handle);
+void MeshAdapter::attach(Executor& executor, Reader<T>& reader) {
+  executor.add_reader(reader, [this](const T& sample, const dds_sample_info_t& info) {
+    model_.on_sample(from_idl(sample), now_ns(), info.publication_handle);
   });
-  const ReaderStatus status = reader.status();
-  model_.on_reader_counters(topic, ReaderCounters{status.matched_writers, status.deadline_missed});
-  return n;
 }
 
-std::size_t MeshAdapter::poll() {
-  return drain(sonar_, MeshTopic::SonarScan) + drain(stereo_, MeshTopic::StereoObstacle) +
-         drain(trace_, MeshTopic::ControllerTrace) + drain(command_, MeshTopic::WheelCommand) +
-         drain(state_, MeshTopic::RobotState) + drain(truth_, MeshTopic::SimTruth) +
-         drain(status_, MeshTopic::ServiceStatus);
+void MeshAdapter::attach(Executor& executor) {
+  attach(executor, sonar_);
+  attach(executor, stereo_);
+  attach(executor, trace_);
+  attach(executor, command_);
+  attach(executor, state_);
+  attach(executor, truth_);
+  attach(executor, status_);
+}
+
+template <typename T>
+void MeshAdapter::update_counters(Reader<T>& reader, MeshTopic topic) {
+  const ReaderStatus status = reader.status();
+  model_.on_reader_counters(topic, ReaderCounters{status.matched_writers, status.deadline_missed});
+}
+
+void MeshAdapter::update_counters() {
+  update_counters(sonar_, MeshTopic::SonarScan);
+  update_counters(stereo_, MeshTopic::StereoObstacle);
+  update_counters(trace_, MeshTopic::ControllerTrace);
+  update_counters(command_, MeshTopic::WheelCommand);
+  update_counters(state_, MeshTopic::RobotState);
+  update_counters(truth_, MeshTopic::SimTruth);
+  update_counters(status_, MeshTopic::ServiceStatus);
 }
 
 }  // namespace pmesh::dashboard

@@ -1,7 +1,8 @@
 // MeshAdapter: the dashboard's thin DDS shell. One Reader per topic the dashboard shows (every
 // robot's samples: the model groups them), each with a deeper history than the topic's profile
-// so that polling a few times a second loses nothing that arrived; poll() hands every sample and
-// each reader's status counters to the MeshModel.
+// so that a busy loop loses nothing that arrived. On the service loop (attach) every sample goes
+// to the MeshModel as it arrives, converted to the dashboard's own types (mesh_conversion.h);
+// update_counters() hands the readers' status counters over before a frame.
 #pragma once
 
 #include <cstddef>
@@ -9,6 +10,7 @@
 #include "dashboard/mesh_model.h"
 #include "idl/runtime/participant.h"
 #include "idl/runtime/reader.h"
+#include "idl/service/executor.h"
 
 namespace pmesh::dashboard {
 
@@ -16,12 +18,17 @@ class MeshAdapter {
  public:
   MeshAdapter(Participant& participant, MeshModel& model);
 
-  // Takes everything the readers hold now into the model; returns how many samples that was.
-  std::size_t poll();
+  // Registers every reader on `executor`: its samples go to the model in the loop's thread.
+  void attach(Executor& executor);
+
+  // Hands each reader's status counters (matched writers, deadline misses) to the model.
+  void update_counters();
 
  private:
   template <typename T>
-  std::size_t drain(Reader<T>& reader, MeshTopic topic);
+  void attach(Executor& executor, Reader<T>& reader);
+  template <typename T>
+  void update_counters(Reader<T>& reader, MeshTopic topic);
 
   MeshModel& model_;
   Reader<pmesh_SonarScan> sonar_;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace pmesh::dashboard {
 namespace {
 
@@ -70,8 +69,7 @@ MeshModel::RobotRecord& MeshModel::record(std::string_view robot, MeshTopic topi
 }
 
 void MeshModel::on_sample(const SonarScanSample& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r =
-      record(s.robot, MeshTopic::SonarScan, writer_id, s.seq, s.stamp_ns, received_ns);
+  auto& r = record(s.robot, MeshTopic::SonarScan, writer_id, s.seq, s.stamp_ns, received_ns);
   SonarData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.min_range_m = finite(s.min_range_m);
@@ -86,8 +84,7 @@ void MeshModel::on_sample(const SonarScanSample& s, int64_t received_ns, uint64_
 }
 
 void MeshModel::on_sample(const StereoObstacleSample& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(s.robot, MeshTopic::StereoObstacle, writer_id, s.seq, s.stamp_ns,
-                   received_ns);
+  auto& r = record(s.robot, MeshTopic::StereoObstacle, writer_id, s.seq, s.stamp_ns, received_ns);
   StereoData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.obstacle = s.obstacle;
@@ -101,8 +98,7 @@ void MeshModel::on_sample(const StereoObstacleSample& s, int64_t received_ns, ui
 }
 
 void MeshModel::on_sample(const ControllerTraceSample& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r = record(s.robot, MeshTopic::ControllerTrace, writer_id, s.seq, s.stamp_ns,
-                   received_ns);
+  auto& r = record(s.robot, MeshTopic::ControllerTrace, writer_id, s.seq, s.stamp_ns, received_ns);
   TraceData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.left_front_m = finite(s.left_front_m);
@@ -123,8 +119,7 @@ void MeshModel::on_sample(const ControllerTraceSample& s, int64_t received_ns, u
 }
 
 void MeshModel::on_sample(const WheelCommandSample& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r =
-      record(s.robot, MeshTopic::WheelCommand, writer_id, s.seq, s.stamp_ns, received_ns);
+  auto& r = record(s.robot, MeshTopic::WheelCommand, writer_id, s.seq, s.stamp_ns, received_ns);
   CommandData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.left_mps = finite(s.left_mps);
@@ -134,8 +129,7 @@ void MeshModel::on_sample(const WheelCommandSample& s, int64_t received_ns, uint
 }
 
 void MeshModel::on_sample(const RobotStateSample& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r =
-      record(s.robot, MeshTopic::RobotState, writer_id, s.seq, s.stamp_ns, received_ns);
+  auto& r = record(s.robot, MeshTopic::RobotState, writer_id, s.seq, s.stamp_ns, received_ns);
   StateData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.link = s.link;
@@ -165,8 +159,7 @@ void MeshModel::on_sample(const RobotStateSample& s, int64_t received_ns, uint64
 }
 
 void MeshModel::on_sample(const SimTruthSample& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r =
-      record(s.robot, MeshTopic::SimTruth, writer_id, s.seq, s.stamp_ns, received_ns);
+  auto& r = record(s.robot, MeshTopic::SimTruth, writer_id, s.seq, s.stamp_ns, received_ns);
   TruthData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.sim_time_s = std::isfinite(s.sim_time_s) ? s.sim_time_s : 0.0;
@@ -183,8 +176,7 @@ void MeshModel::on_sample(const SimTruthSample& s, int64_t received_ns, uint64_t
 }
 
 void MeshModel::on_sample(const ServiceStatusSample& s, int64_t received_ns, uint64_t writer_id) {
-  auto& r =
-      record(s.robot, MeshTopic::ServiceStatus, writer_id, s.seq, s.stamp_ns, received_ns);
+  auto& r = record(s.robot, MeshTopic::ServiceStatus, writer_id, s.seq, s.stamp_ns, received_ns);
   ServiceData d;
   d.fresh = freshness(s.seq, s.stamp_ns, received_ns);
   d.service = s.service;

@@ -133,7 +133,8 @@ TEST(MeshModel, KeepsQuarterSecondHistoriesOfFrontDistanceAndWheelSpeeds) {
   MeshModel model;
   for (int i = 0; i < 20; ++i) {  // 10 Hz for 2 s: 8 quarter-second points
     const int64_t t = kT0 + i * kSecond / 10;
-    auto trace = testing::controller_trace("r", ControllerMode::Normal, static_cast<uint64_t>(i + 1), t);
+    auto trace =
+        testing::controller_trace("r", ControllerMode::Normal, static_cast<uint64_t>(i + 1), t);
     trace.front_m = static_cast<float>(i);
     model.on_sample(trace, t);
     model.on_sample(testing::robot_state("r", 0.1f * static_cast<float>(i), -0.2f,

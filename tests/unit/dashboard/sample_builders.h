@@ -94,8 +94,7 @@ inline StereoObstacleSample stereo_obstacle(const std::string& robot, float fron
 }
 
 inline ServiceStatusSample service_status(const std::string& robot, const std::string& service,
-                                          ServiceState state, uint64_t seq,
-                                          int64_t stamp_ns) {
+                                          ServiceState state, uint64_t seq, int64_t stamp_ns) {
   ServiceStatusSample s{};
   s.robot = robot;
   s.service = service;

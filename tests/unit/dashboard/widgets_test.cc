@@ -219,7 +219,8 @@ TEST(Sparklines, ShowTheLatestValueAndOneCharacterPerPoint) {
   MeshModel model;
   for (int i = 0; i < 8; ++i) {
     const int64_t t = kT0 + i * kSecond / 4;
-    auto trace = testing::controller_trace("k", ControllerMode::Normal, static_cast<uint64_t>(i + 1), t);
+    auto trace =
+        testing::controller_trace("k", ControllerMode::Normal, static_cast<uint64_t>(i + 1), t);
     trace.front_m = i < 4 ? 0.0f : 2.0f;
     model.on_sample(trace, t);
   }
