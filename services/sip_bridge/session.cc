@@ -33,6 +33,20 @@ const char* to_string(SessionState s) {
   return "?";
 }
 
+const char* to_string(LinkStatus s) {
+  switch (s) {
+    case LinkStatus::Disconnected:
+      return "disconnected";
+    case LinkStatus::Connecting:
+      return "connecting";
+    case LinkStatus::Connected:
+      return "connected";
+    case LinkStatus::Reconnecting:
+      return "reconnecting";
+  }
+  return "?";
+}
+
 Session::Session(ByteLink& link, SessionConfig config, Listener listener)
     : link_(link),
       config_(config),

@@ -38,6 +38,7 @@ const char* to_string(SessionState s);
 
 // What the dashboard sees (RobotState.link).
 enum class LinkStatus { Disconnected, Connecting, Connected, Reconnecting };
+const char* to_string(LinkStatus s);
 
 struct SessionStats {
   uint64_t sips = 0;           // standard SIPs decoded

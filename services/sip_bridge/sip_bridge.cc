@@ -21,20 +21,6 @@ std::unique_ptr<ByteLink> make_link(const LinkOptions& options) {
 
 namespace {
 
-const char* describe(LinkStatus s) {
-  switch (s) {
-    case LinkStatus::Disconnected:
-      return "disconnected";
-    case LinkStatus::Connecting:
-      return "connecting";
-    case LinkStatus::Connected:
-      return "connected";
-    case LinkStatus::Reconnecting:
-      return "reconnecting";
-  }
-  return "?";
-}
-
 // The core's output, converted (idl_conversion.h) and written to DDS.
 class DdsSink : public BridgeSink {
  public:
@@ -122,7 +108,7 @@ class SipBridge::Impl {
     if (status == reported_) return;
     reported_ = status;
     if (on_link_) on_link_(status, link_->describe());
-    spdlog::info("link {}: {}", link_->describe(), describe(status));
+    spdlog::info("link {}: {}", link_->describe(), to_string(status));
   }
 
   std::unique_ptr<ByteLink> link_;
