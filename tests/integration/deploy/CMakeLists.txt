@@ -1,0 +1,13 @@
+# deploy/: the launcher as a service manager, its systemd units, two hosts in network
+# namespaces, and the end-to-end fault suite. All drive deploy/pioneer-mesh on the built programs.
+add_library(pmesh_deploy_test_support STATIC launcher.cc)
+target_link_libraries(pmesh_deploy_test_support PUBLIC pmesh_test_support)
+target_compile_definitions(pmesh_deploy_test_support PRIVATE PMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+set(_pmesh_mesh_programs pioneer-sim sip-bridge fuzzy-controller pmesh-topic)
+
+pmesh_add_integration_test(deploy_launcher_test
+  SOURCES launcher_test.cc
+  LIBS pmesh_deploy_test_support
+  TIMEOUT 240)
+add_dependencies(deploy_launcher_test ${_pmesh_mesh_programs})
