@@ -11,3 +11,8 @@ pmesh_add_integration_test(deploy_launcher_test
   LIBS pmesh_deploy_test_support
   TIMEOUT 240)
 add_dependencies(deploy_launcher_test ${_pmesh_mesh_programs})
+
+pmesh_add_integration_test(deploy_systemd_test
+  SOURCES systemd_units_test.cc
+  LIBS pmesh_deploy_test_support
+  TIMEOUT 60)
