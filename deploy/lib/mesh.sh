@@ -168,23 +168,28 @@ fmt_duration() {
 # when a service started here is down (like systemctl is-active).
 cmd_status() {
   mesh_load
-  local beats known name pid since up hb rc=0
-  beats="$(mesh_heartbeats)"
+  local beats known name pid since hb rc=0
+  declare -A pids=() ups=()
   known="$(svc_known)"
-  say "run folder $RUN_DIR, profile ${MESH_PROFILE:-none}, domain $MESH_DOMAIN, robot '$MESH_ROBOT'"
-  printf '%-18s %-8s %-8s %-8s %-24s %s\n' SERVICE PROCESS PID UPTIME HEARTBEAT MESSAGE
+  # The processes first (that is the verdict), then a second or so of listening for heartbeats.
   for name in $known; do
     pid="$(svc_pid "$name")"
-    up="-"
+    pids[$name]="$pid" ups[$name]="-"
     if [[ -n "$pid" ]]; then
       since="$(cat "$RUN_DIR/$name.since" 2>/dev/null || date +%s)"
-      up="$(fmt_duration $(($(date +%s) - since)))"
+      ups[$name]="$(fmt_duration $(($(date +%s) - since)))"
     else
       rc=3
     fi
+  done
+  beats="$(mesh_heartbeats)"
+  say "run folder $RUN_DIR, profile ${MESH_PROFILE:-none}, domain $MESH_DOMAIN, robot '$MESH_ROBOT'"
+  printf '%-18s %-8s %-8s %-8s %-24s %s\n' SERVICE PROCESS PID UPTIME HEARTBEAT MESSAGE
+  for name in $known; do
+    pid="${pids[$name]}"
     hb="$(grep "^$name " <<<"$beats" || true)"
     printf '%-18s %-8s %-8s %-8s %-24s %s\n' "$name" "$([[ -n "$pid" ]] && echo running || echo down)" \
-      "${pid:--}" "$up" "$(heartbeat_column "$hb")" "$(cut -d' ' -f6- <<<"$hb")"
+      "${pid:--}" "${ups[$name]}" "$(heartbeat_column "$hb")" "$(cut -d' ' -f6- <<<"$hb")"
   done
   while read -r name _; do
     [[ -z "$name" || " $known " == *" $name "* ]] && continue

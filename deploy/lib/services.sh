@@ -78,15 +78,17 @@ svc_start() {
   mkdir -p "$RUN_DIR"
   mesh_common_flags
   local log="$RUN_DIR/$name.log"
-  printf '%q ' "$@" >"$RUN_DIR/$name.args"
+  if (($#)); then printf '%q ' "$@"; fi >"$RUN_DIR/$name.args"
   printf '\n=== %s: %s %s\n' "$(date '+%F %T')" "$name" "$*" >>"$log"
   if svc_is_tty "$name"; then
     command -v tmux >/dev/null || { say "$name needs a terminal and tmux is not installed: not started"; return 1; }
     local cmd
-    cmd="exec $(printf '%q ' "$prog" "${COMMON_FLAGS[@]}" "$@" --log-file "$log")"
+    # Its stderr to the log too, so that a start-up error is not lost with the pane.
+    cmd="exec $(printf '%q ' "$prog" "${COMMON_FLAGS[@]}" "$@" --log-file "$log") 2>>$(printf '%q' "$log")"
     tmux_cmd kill-session -t "$name" 2>/dev/null || true
     tmux_cmd new-session -d -s "$name" -x 120 -y 40 "$cmd" || { say "$name: tmux failed"; return 1; }
-    pid="$(tmux_cmd display-message -p -t "$name" '#{pane_pid}')"
+    pid="$(tmux_cmd display-message -p -t "$name" '#{pane_pid}' 2>/dev/null || true)"
+    [[ -n "$pid" ]] || pid=0  # the pane is gone already: svc_wait_ready shows the log
   else
     setsid "$prog" "${COMMON_FLAGS[@]}" "$@" </dev/null >>"$log" 2>&1 &
     pid=$!
@@ -101,9 +103,9 @@ svc_start() {
 svc_wait_ready() {
   local name="$1" pid="$2" log="$3" text="${READY_TEXT[$1]:-}" i
   for i in $(seq 100); do
-    if ! kill -0 "$pid" 2>/dev/null; then
+    if ((pid <= 0)) || ! kill -0 "$pid" 2>/dev/null; then
       say "$name exited at once; the end of $log:" >&2
-      tail -n 15 "$log" | sed 's/^/  | /' >&2
+      tac "$log" | sed '/^=== /q' | tac | tail -n 15 | sed 's/^/  | /' >&2
       rm -f "$RUN_DIR/$name.pid" "$RUN_DIR/$name.since"
       return 1
     fi
@@ -136,7 +138,7 @@ svc_stop() {
   else
     say "stopped $name (pid $pid)"
   fi
-  svc_is_tty "$name" && tmux_cmd kill-session -t "$name" 2>/dev/null
+  if svc_is_tty "$name"; then tmux_cmd kill-session -t "$name" 2>/dev/null || true; fi
   rm -f "$RUN_DIR/$name.pid" "$RUN_DIR/$name.since"
   return 0
 }

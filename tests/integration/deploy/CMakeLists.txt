@@ -16,3 +16,9 @@ pmesh_add_integration_test(deploy_systemd_test
   SOURCES systemd_units_test.cc
   LIBS pmesh_deploy_test_support
   TIMEOUT 60)
+
+pmesh_add_integration_test(deploy_fault_suite_test
+  SOURCES fault_suite_test.cc
+  LIBS pmesh_deploy_test_support pmesh_runtime
+  TIMEOUT 600)
+add_dependencies(deploy_fault_suite_test ${_pmesh_mesh_programs} pioneer-dashboard)

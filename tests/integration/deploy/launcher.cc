@@ -27,13 +27,21 @@ Launcher::~Launcher() {
   kill_all();
 }
 
-RunResult Launcher::run(const std::vector<std::string>& args) const {
+std::vector<std::string> Launcher::argv(const std::vector<std::string>& args) const {
   std::vector<std::string> argv = prefix_;
   argv.push_back(launcher_path());
   argv.push_back("--run-dir");
   argv.push_back(run_dir_);
   argv.insert(argv.end(), args.begin(), args.end());
-  return run_program(argv, 120s, env_);
+  return argv;
+}
+
+RunResult Launcher::run(const std::vector<std::string>& args) const {
+  return run_program(argv(args), 120s, env_);
+}
+
+std::unique_ptr<ChildProcess> Launcher::start(const std::vector<std::string>& args) const {
+  return std::make_unique<ChildProcess>(argv(args), env_);
 }
 
 int Launcher::pid(const std::string& service) const {

@@ -4,6 +4,7 @@
 // nothing outlives the test, also when it fails.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ class Launcher {
   // Runs `pioneer-mesh --run-dir DIR args...`, its output in out/err.
   RunResult run(const std::vector<std::string>& args) const;
 
+  // The same, started in the background.
+  std::unique_ptr<ChildProcess> start(const std::vector<std::string>& args) const;
+
   // The pid a service's pid file names, or -1.
   int pid(const std::string& service) const;
 
@@ -32,6 +36,8 @@ class Launcher {
   const std::string& run_dir() const { return run_dir_; }
 
  private:
+  std::vector<std::string> argv(const std::vector<std::string>& args) const;
+
   std::string run_dir_;
   std::vector<std::string> env_;
   std::vector<std::string> prefix_;

@@ -20,7 +20,8 @@ namespace pmesh::testing {
 namespace {
 
 const std::string kDomain = std::to_string(test_domain());
-const int kPort = 30000 + test_domain();
+// Ports of this test alone: 40000 + 10 x domain + 0..5 (the fault suite takes + 9).
+const int kPort = 40000 + 10 * test_domain();
 
 std::vector<std::string> up_sim(const std::string& robot, int port) {
   return {"up",    "sim",       "--domain", kDomain, "--robot", robot, "--set",
