@@ -3,7 +3,8 @@
 // is SIGKILLed mid-run and started again with `pioneer-mesh start`. Judged from SimTruth (the
 // robot's true motion, collisions), RobotState (the bridge's link) and ControllerTrace:
 //   fuzzy-controller: the bridge's command timeout stops the robot, which drives again after;
-//   sip-bridge:       the simulator's watchdog stops the robot; the new bridge closes the loop;
+//   sip-bridge:       the simulator stops the robot (the connection dropped; frozen with SIGSTOP
+//                     instead, its watchdog does); the new bridge closes the loop;
 //   pioneer-dashboard: nothing else notices (no stop, bridge and controller untouched);
 //   pioneer-sim:      the bridge reports the link lost, and reconnects when it is back.
 // In every case `status` shows the killed service down, the kill-to-safe time is printed, and
@@ -33,15 +34,15 @@ constexpr double kTotalSimSeconds = 90;
 
 // What the test sees of the mesh, updated by pump().
 struct MeshView {
-  double sim_time = -1;       // of the current simulator run
-  double sim_offset = 0;      // simulated seconds of the simulator runs before it
+  double sim_time = -1;   // of the current simulator run
+  double sim_offset = 0;  // simulated seconds of the simulator runs before it
   float v = 0, omega = 0;
-  uint32_t collisions = 0;    // of the current simulator run
+  uint32_t collisions = 0;  // of the current simulator run
   uint32_t collisions_before = 0;
   double min_clearance = 1e9;
-  int link = -1;              // RobotState.link, -1 before any
+  int link = -1;  // RobotState.link, -1 before any
   bool command_timeout = false;
-  int stopped_traces = 0;     // ControllerTrace samples in MODE_STOPPED since reset
+  int stopped_traces = 0;  // ControllerTrace samples in MODE_STOPPED since reset
   uint64_t traces = 0;
 
   double total_sim() const { return sim_offset + std::max(sim_time, 0.0); }
@@ -131,9 +132,10 @@ class FaultSuite : public ::testing::Test {
     EXPECT_NE(line.find(" down "), std::string::npos) << line;
     EXPECT_NE(line.find(" none"), std::string::npos) << "a heartbeat still seen: " << line;
     EXPECT_EQ(*code, 3) << out;
-    std::printf("  %s: SIGKILL; `status` (started at once) showed it down with no heartbeat, "
-                "done %.2f s after the kill\n",
-                k.service.c_str(), status_s);
+    std::printf(
+        "  %s: SIGKILL; `status` (started at once) showed it down with no heartbeat, "
+        "done %.2f s after the kill\n",
+        k.service.c_str(), status_s);
   }
 
   void start(const std::string& service) {
@@ -192,14 +194,32 @@ TEST_F(FaultSuite, EachServiceKilledAndRestartedInTheCorridorWithoutACollision) 
     ASSERT_TRUE(pump_until([&] { return view_.robot_driving(); }));
     Kill k = kill_service("sip-bridge");
     ASSERT_TRUE(pump_until([&] { return view_.robot_still(); }))
-        << "the simulator's watchdog did not stop the robot";
-    print_safe(k, "robot still by the simulator's watchdog");
+        << "the simulator did not stop the robot";
+    print_safe(k, "robot still: the simulator stops it when the bridge's connection drops");
     check_status(k);
     view_.link = -1;
     start("sip-bridge");
     ASSERT_TRUE(pump_until([&] { return view_.link == pmesh_LINK_CONNECTED; }))
         << "the restarted bridge did not connect";
     ASSERT_TRUE(pump_until([&] { return view_.robot_driving(); })) << "the loop did not close";
+  }
+  run_sim_for(5);
+
+  {  // sip-bridge frozen (SIGSTOP): its connection stays open and silent, so the simulator's
+     // watchdog (2 simulated s without a command) is what stops the robot.
+    SCOPED_TRACE("sip-bridge frozen");
+    ASSERT_TRUE(pump_until([&] { return view_.robot_driving(); }));
+    const int pid = mesh_.pid("sip-bridge");
+    ASSERT_GT(pid, 1);
+    Kill k{"sip-bridge (SIGSTOP)", Clock::now(), view_.total_sim(), nullptr};
+    ::kill(pid, SIGSTOP);
+    const bool stopped = pump_until([&] { return view_.robot_still(); });
+    ::kill(pid, SIGCONT);
+    ASSERT_TRUE(stopped) << "the simulator's watchdog did not stop the robot";
+    print_safe(k, "robot still by the simulator's 2 s watchdog");
+    ASSERT_TRUE(pump_until([&] {
+      return view_.link == pmesh_LINK_CONNECTED && view_.robot_driving();
+    })) << "the loop did not close again after SIGCONT";
   }
   run_sim_for(5);
 
@@ -216,8 +236,9 @@ TEST_F(FaultSuite, EachServiceKilledAndRestartedInTheCorridorWithoutACollision) 
     EXPECT_EQ(mesh_.pid("sip-bridge"), bridge);
     EXPECT_EQ(mesh_.pid("fuzzy-controller"), controller);
     EXPECT_EQ(view_.link, pmesh_LINK_CONNECTED);
-    std::printf("  pioneer-dashboard: kill-to-safe n/a (nothing to make safe); the controller "
-                "went on without a stop, the bridge stayed connected\n");
+    std::printf(
+        "  pioneer-dashboard: kill-to-safe n/a (nothing to make safe); the controller "
+        "went on without a stop, the bridge stayed connected\n");
     start("pioneer-dashboard");
   }
   run_sim_for(5);
@@ -241,8 +262,9 @@ TEST_F(FaultSuite, EachServiceKilledAndRestartedInTheCorridorWithoutACollision) 
   // The rest of the 90 simulated seconds, then the verdict.
   if (view_.total_sim() < kTotalSimSeconds) run_sim_for(kTotalSimSeconds - view_.total_sim());
   const uint32_t collisions = view_.collisions_before + view_.collisions;
-  std::printf("fault suite: %.1f simulated s in the corridor, %u collisions, min clearance %.3f m\n",
-              view_.total_sim(), collisions, view_.min_clearance);
+  std::printf(
+      "fault suite: %.1f simulated s in the corridor, %u collisions, min clearance %.3f m\n",
+      view_.total_sim(), collisions, view_.min_clearance);
   EXPECT_GE(view_.total_sim(), kTotalSimSeconds);
   EXPECT_EQ(collisions, 0u);
 

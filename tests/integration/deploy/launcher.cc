@@ -12,7 +12,9 @@ namespace pmesh::testing {
 
 using namespace std::chrono_literals;
 
-std::string launcher_path() { return std::string(PMESH_SOURCE_DIR) + "/deploy/pioneer-mesh"; }
+std::string launcher_path() {
+  return std::string(PMESH_SOURCE_DIR) + "/deploy/pioneer-mesh";
+}
 
 Launcher::Launcher(std::string run_dir, std::vector<std::string> env,
                    std::vector<std::string> prefix)

@@ -24,8 +24,11 @@ const std::string kDomain = std::to_string(test_domain());
 const int kPort = 40000 + 10 * test_domain();
 
 std::vector<std::string> up_sim(const std::string& robot, int port) {
-  return {"up",    "sim",       "--domain", kDomain, "--robot", robot, "--set",
-          "port=" + std::to_string(port), "--set", "sim_extra=--speed 2 --seed 1"};
+  return {"up",       "sim",
+          "--domain", kDomain,
+          "--robot",  robot,
+          "--set",    "port=" + std::to_string(port),
+          "--set",    "sim_extra=--speed 2 --seed 1"};
 }
 
 bool contains(const std::string& text, const std::string& part) {

@@ -38,8 +38,8 @@ TEST(SystemdUnits, InstallWritesUnitsThatSystemdAnalyzeAccepts) {
   const std::string dest = temp_dir("systemd-units");
   Launcher launcher(dest + "/run");
   const RunResult install =
-      launcher.run({"install-systemd", "onboard", "--destdir", dest, "--bindir", bin_dir(),
-                    "--set", "serial=/dev/ttyUSB0", "--robot", "p3at", "--domain", "7"});
+      launcher.run({"install-systemd", "onboard", "--destdir", dest, "--bindir", bin_dir(), "--set",
+                    "serial=/dev/ttyUSB0", "--robot", "p3at", "--domain", "7"});
   ASSERT_EQ(install.exit_code, 0) << install.out << install.err;
 
   const std::string units = dest + "/etc/systemd/system";
@@ -47,8 +47,9 @@ TEST(SystemdUnits, InstallWritesUnitsThatSystemdAnalyzeAccepts) {
   EXPECT_TRUE(contains(unit, "Restart=on-failure")) << unit;
   EXPECT_TRUE(contains(unit, "ExecStart=" + bin_dir() + "/%i $PMESH_ARGS")) << unit;
   EXPECT_TRUE(contains(unit, "SupplementaryGroups=dialout")) << unit;
-  EXPECT_TRUE(contains(read(units + "/pioneer-mesh.target"),
-                       "Wants=pioneer-mesh@sip-bridge.service pioneer-mesh@fuzzy-controller.service"));
+  EXPECT_TRUE(
+      contains(read(units + "/pioneer-mesh.target"),
+               "Wants=pioneer-mesh@sip-bridge.service pioneer-mesh@fuzzy-controller.service"));
   const std::string serial = read(units + "/pioneer-mesh@sip-bridge.service.d/serial.conf");
   EXPECT_TRUE(contains(serial, "After=dev-ttyUSB0.device")) << serial;
   EXPECT_TRUE(contains(read(units + "/pioneer-mesh@fuzzy-controller.service.d/order.conf"),
@@ -77,9 +78,9 @@ TEST(SystemdUnits, InstallWritesUnitsThatSystemdAnalyzeAccepts) {
 TEST(SystemdUnits, LauncherIsShellcheckClean) {
   const std::string shellcheck = find_tool("shellcheck");
   if (shellcheck.empty()) GTEST_SKIP() << "shellcheck is not installed: launcher not checked";
-  const RunResult r = run_program({"/bin/sh", "-c",
-                                   "cd '" + std::string(PMESH_SOURCE_DIR) + "/deploy' && " +
-                                       shellcheck + " -x pioneer-mesh"});
+  const RunResult r = run_program(
+      {"/bin/sh", "-c",
+       "cd '" + std::string(PMESH_SOURCE_DIR) + "/deploy' && " + shellcheck + " -x pioneer-mesh"});
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
 }
 
