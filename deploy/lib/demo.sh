@@ -14,7 +14,7 @@ cmd_demo() {
       *) die "demo: unknown option '$1' (see: pioneer-mesh help)" ;;
     esac
   done
-  [[ "$PMESH_TREE" == source ]] && install_and_build
+  if [[ "$PMESH_TREE" == source && -z "${PMESH_SKIP_BUILD:-}" ]]; then install_and_build; fi
   [[ -n "${RUN_DIR_GIVEN:-}" ]] || RUN_DIR="${BUILD_DIR:-$RUN_DIR_DEFAULT}/demo"
   local interactive=no
   [[ -t 0 && -t 1 && "$dashboard" != no && -x "$BIN/pioneer-dashboard" ]] && interactive=yes

@@ -184,17 +184,17 @@ cmd_status() {
   done
   beats="$(mesh_heartbeats)"
   say "run folder $RUN_DIR, profile ${MESH_PROFILE:-none}, domain $MESH_DOMAIN, robot '$MESH_ROBOT'"
-  printf '%-18s %-8s %-8s %-8s %-24s %s\n' SERVICE PROCESS PID UPTIME HEARTBEAT MESSAGE
+  printf '%-18s %-9s %-8s %-8s %-24s %s\n' SERVICE PROCESS PID UPTIME HEARTBEAT MESSAGE
   for name in $known; do
     pid="${pids[$name]}"
     hb="$(grep "^$name " <<<"$beats" || true)"
-    printf '%-18s %-8s %-8s %-8s %-24s %s\n' "$name" "$([[ -n "$pid" ]] && echo running || echo down)" \
+    printf '%-18s %-9s %-8s %-8s %-24s %s\n' "$name" "$([[ -n "$pid" ]] && echo running || echo down)" \
       "${pid:--}" "${ups[$name]}" "$(heartbeat_column "$hb")" "$(cut -d' ' -f6- <<<"$hb")"
   done
   while read -r name _; do
     [[ -z "$name" || " $known " == *" $name "* ]] && continue
     hb="$(grep "^$name " <<<"$beats")"
-    printf '%-18s %-8s %-8s %-8s %-24s %s\n' "$name" elsewhere "$(cut -d' ' -f5 <<<"$hb")" "-" \
+    printf '%-18s %-9s %-8s %-8s %-24s %s\n' "$name" elsewhere "$(cut -d' ' -f5 <<<"$hb")" "-" \
       "$(heartbeat_column "$hb")" "on $(cut -d' ' -f4 <<<"$hb"): $(cut -d' ' -f6- <<<"$hb")"
   done <<<"$beats"
   return $rc

@@ -59,7 +59,7 @@ svc_pid() {
     echo "$pid"
     return 0
   fi
-  say "$name: stale pid file (pid ${pid:-?} is gone); cleaned up" >&2
+  say "$name: not running any more (pid ${pid:-?} is gone): stale pid file removed" >&2
   rm -f "$file" "$RUN_DIR/$name.since"
 }
 

@@ -22,3 +22,9 @@ pmesh_add_integration_test(deploy_fault_suite_test
   LIBS pmesh_deploy_test_support pmesh_runtime
   TIMEOUT 600)
 add_dependencies(deploy_fault_suite_test ${_pmesh_mesh_programs} pioneer-dashboard)
+
+pmesh_add_integration_test(deploy_two_hosts_test
+  SOURCES two_hosts_test.cc
+  LIBS pmesh_deploy_test_support
+  TIMEOUT 300)
+add_dependencies(deploy_two_hosts_test ${_pmesh_mesh_programs} pioneer-dashboard)
