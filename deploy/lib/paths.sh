@@ -35,7 +35,7 @@ pmesh_locate() {
     PROFILES_DIR="$share/profiles"
     SYSTEMD_DIR="$share/systemd"
     RUN_DIR_DEFAULT="${XDG_RUNTIME_DIR:-/tmp}/pioneer-mesh-$(id -u)"
-    [[ -n "${XDG_RUNTIME_DIR:-}" ]] && RUN_DIR_DEFAULT="$XDG_RUNTIME_DIR/pioneer-mesh"
+    if [[ -n "${XDG_RUNTIME_DIR:-}" ]]; then RUN_DIR_DEFAULT="$XDG_RUNTIME_DIR/pioneer-mesh"; fi
   fi
 }
 
