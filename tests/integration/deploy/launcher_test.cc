@@ -153,17 +153,87 @@ TEST(Launcher, BusyDefaultPortMovesToTheNextAndSaysSo) {
                                    std::to_string(kPort + 3)))
       << up.out;
   const RunResult logs = mesh.run({"logs", "pioneer-sim"});
-  EXPECT_TRUE(contains(logs.out, ":" + std::to_string(kPort + 3))) << logs.out;
+  const std::string moved = std::to_string(kPort + 3);
+  EXPECT_TRUE(contains(logs.out, "pioneer-sim ready: arcos 127.0.0.1:" + moved)) << logs.out;
+}
+
+// A profile of one quick service.
+std::string controller_profile(const std::string& dir) {
+  std::ofstream p(dir + "/controller.profile");
+  p << "cyclonedds builtin\nservice fuzzy-controller --no-stereo\n";
+  return dir + "/controller.profile";
 }
 
 TEST(Launcher, SameRobotOnTheGivenDomainIsReported) {
-  Launcher first(temp_dir("launcher-domain-1"));
-  ASSERT_EQ(first.run(up_sim("launcher-twice", kPort + 4)).exit_code, 0);
-  Launcher second(temp_dir("launcher-domain-2"));
-  const RunResult up = second.run(up_sim("launcher-twice", kPort + 5));
+  const std::string dir = temp_dir("launcher-domain");
+  const std::string profile = controller_profile(dir);
+  Launcher first(dir + "/1");
+  ASSERT_EQ(first.run({"up", profile, "--domain", kDomain, "--robot", "twice"}).exit_code, 0);
+  Launcher second(dir + "/2");
+  const RunResult up = second.run({"up", profile, "--domain", kDomain, "--robot", "twice"});
   EXPECT_NE(up.exit_code, 0);
-  EXPECT_TRUE(contains(up.err, "already run(s) on domain " + kDomain)) << up.out << up.err;
-  EXPECT_EQ(second.pid("pioneer-sim"), -1);
+  EXPECT_TRUE(
+      contains(up.err, "fuzzy-controller of robot 'twice' already run(s) on domain " + kDomain))
+      << up.out << up.err;
+  EXPECT_EQ(second.pid("fuzzy-controller"), -1);
+  // Another robot's mesh may share the domain.
+  const RunResult other = second.run({"up", profile, "--domain", kDomain, "--robot", "other"});
+  EXPECT_EQ(other.exit_code, 0) << other.out << other.err;
+}
+
+// The launcher copied into an installed tree (<prefix>/bin, <prefix>/share/pioneer-mesh) finds
+// its library, programs and data there, not in the source tree.
+TEST(Launcher, WorksFromAnInstalledTree) {
+  namespace fs = std::filesystem;
+  const std::string prefix = temp_dir("launcher-installed");
+  const std::string src = PMESH_SOURCE_DIR;
+  fs::create_directories(prefix + "/bin");
+  fs::create_directories(prefix + "/share/pioneer-mesh");
+  fs::copy_file(launcher_path(), prefix + "/bin/pioneer-mesh");
+  for (const char* p : {"pioneer-sim", "sip-bridge", "fuzzy-controller", "pmesh-topic"})
+    fs::create_symlink(program(p), prefix + "/bin/" + p);
+  const std::vector<std::pair<std::string, std::string>> data = {
+      {"lib", "/deploy/lib"},         {"profiles", "/deploy/profiles"},
+      {"systemd", "/deploy/systemd"}, {"cyclonedds", "/deploy/cyclonedds"},
+      {"worlds", "/sim_ode/worlds"},  {"rules", "/services/fuzzy_controller/rules"}};
+  for (const auto& [name, from] : data)
+    fs::create_directory_symlink(src + from, prefix + "/share/pioneer-mesh/" + name);
+
+  const auto run = [&](std::vector<std::string> args) {
+    // Neither CTest's PMESH_BIN_DIR nor a developer's build tree: only the prefix.
+    std::vector<std::string> argv = {"/usr/bin/env",    "-u",
+                                     "PMESH_BIN_DIR",   "-u",
+                                     "PMESH_BUILD_DIR", prefix + "/bin/pioneer-mesh",
+                                     "--run-dir",       prefix + "/run"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return run_program(argv, std::chrono::seconds(120));
+  };
+  RunResult r = run(up_sim("installed", kPort + 6));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::ifstream args(prefix + "/run/pioneer-sim.args");
+  std::stringstream flags;
+  flags << args.rdbuf();
+  EXPECT_TRUE(contains(flags.str(), prefix + "/share/pioneer-mesh/worlds/corridor.yaml"))
+      << flags.str();
+  r = run({"status"});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  r = run({"down"});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  r = run({"build"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(contains(r.err, "this is an installed tree")) << r.err;
+}
+
+// demo on the same pieces, without a terminal: a fixed simulated time, the summary, the picture.
+TEST(Launcher, DemoWithoutATerminalRunsAndSummarises) {
+  const std::string dir = temp_dir("launcher-demo");
+  Launcher mesh(dir, {"PMESH_SKIP_BUILD=1"});
+  const RunResult demo = mesh.run({"demo", "--duration", "4", "--domain", kDomain});
+  EXPECT_EQ(demo.exit_code, 0) << demo.out << demo.err;
+  EXPECT_TRUE(contains(demo.out, "summary:")) << demo.out;
+  EXPECT_TRUE(contains(demo.out, "collisions 0")) << demo.out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/trajectory.png")) << demo.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/sip-bridge.pid")) << "demo left the mesh up";
 }
 
 TEST(Launcher, BrokenProfileIsNamedWithItsLine) {
