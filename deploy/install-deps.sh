@@ -19,6 +19,10 @@ PACKAGES=(
   libcli11-dev libspdlog-dev libyaml-cpp-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev tmux valgrind
+  # the launcher (ss finds busy ports; ip makes the two-host test's network namespaces) and the
+  # shell linter its test runs (systemd-analyze, for the units' test, comes with systemd where
+  # there is one; the test skips without it)
+  iproute2 shellcheck
   # the ARCOS parser's libFuzzer targets
   clang libclang-rt-14-dev
 )

@@ -2,7 +2,7 @@
 # The service-manager commands: up, down, start, stop, restart, status, logs, attach.
 
 # Heartbeats seen on the mesh's domain for its robot within PMESH_STATUS_WAIT seconds, one line
-# per service: SERVICE STATE AGE_S HOST PID MESSAGE (the last sample of each).
+# per service: SERVICE STATE AGE_MS HOST PID MESSAGE (the last sample of each).
 mesh_heartbeats() {
   local wait="${1:-${PMESH_STATUS_WAIT:-1.5}}" topic
   topic="$(pmesh_program pmesh-topic)" || return 0
@@ -28,7 +28,14 @@ domain_clashes() {
   echo "${out[*]}"
 }
 
-port_busy() { [[ -n "$(ss -Hltn "sport = :$1" 2>/dev/null)" ]]; }
+# A TCP port something listens on (ss; without it, whether a connection is accepted).
+port_busy() {
+  if command -v ss >/dev/null; then
+    [[ -n "$(ss -Hltn "sport = :$1" 2>/dev/null)" ]]
+  else
+    (exec 3<>"/dev/tcp/127.0.0.1/$1") 2>/dev/null
+  fi
+}
 
 running_services() {
   local n out=()
@@ -40,6 +47,15 @@ cmd_up() {
   local profile="${PMESH_PROFILE:-sim}" domain_given=no port_given=no extra_cdds=""
   VAR_OVERRIDE=()
   mesh_load
+  local running
+  running="$(running_services)"
+  if [[ -n "$running" ]]; then
+    say "a mesh runs already in $RUN_DIR (profile ${MESH_PROFILE:-?}, domain $MESH_DOMAIN): $running"
+    say "stop it first (pioneer-mesh down), or use another run folder (--run-dir)"
+    return 1
+  fi
+  # A new mesh: its settings from the environment and the flags, not from the last one.
+  MESH_DOMAIN="${PMESH_DOMAIN:-0}" MESH_ROBOT="${PMESH_ROBOT:-pioneer}" MESH_CDDS="${PMESH_CDDS_CONFIG:-}"
   while [[ $# -gt 0 ]]; do
     case "$1" in
       --domain) MESH_DOMAIN="$2"; domain_given=yes; shift 2 ;;
@@ -56,13 +72,6 @@ cmd_up() {
     esac
   done
   [[ "$MESH_DOMAIN" =~ ^[0-9]+$ && "$MESH_DOMAIN" -le 230 ]] || die "up: domain '$MESH_DOMAIN' is not 0..230"
-  local running
-  running="$(running_services)"
-  if [[ -n "$running" ]]; then
-    say "a mesh runs already in $RUN_DIR (profile ${MESH_PROFILE:-?}, domain $MESH_DOMAIN): $running"
-    say "stop it first (pioneer-mesh down), or use another run folder (--run-dir)"
-    return 1
-  fi
   [[ -n "$extra_cdds" ]] && MESH_CDDS="$extra_cdds"
   local file
   file="$(profile_path "$profile")"
