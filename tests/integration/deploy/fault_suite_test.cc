@@ -8,7 +8,8 @@
 //   pioneer-dashboard: nothing else notices (no stop, bridge and controller untouched);
 //   pioneer-sim:      the bridge reports the link lost, and reconnects when it is back.
 // In every case `status` shows the killed service down, the kill-to-safe time is printed, and
-// the run has no collision. The stereo-depth case needs the simulator's camera.
+// the run has no collision. The stereo-depth case (the controller falls back to the sonar
+// front, and uses stereo again after the restart) runs when the simulator has a camera.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -44,6 +45,7 @@ struct MeshView {
   bool command_timeout = false;
   int stopped_traces = 0;  // ControllerTrace samples in MODE_STOPPED since reset
   uint64_t traces = 0;
+  int front_source = -1;  // ControllerTrace.front_source of the last step
 
   double total_sim() const { return sim_offset + std::max(sim_time, 0.0); }
   bool robot_still() const { return std::fabs(v) < 0.02f && std::fabs(omega) < 0.05f; }
@@ -84,6 +86,7 @@ class FaultSuite : public ::testing::Test {
     trace_.take_each([&](const pmesh_ControllerTrace& c, const dds_sample_info_t&) {
       ++view_.traces;
       if (c.mode == pmesh_MODE_STOPPED) ++view_.stopped_traces;
+      view_.front_source = c.front_source;
     });
   }
 
@@ -169,12 +172,29 @@ TEST_F(FaultSuite, EachServiceKilledAndRestartedInTheCorridorWithoutACollision) 
   std::printf("%s", up.out.c_str());
   const RunResult dash = mesh_.run({"start", "pioneer-dashboard"});
   ASSERT_EQ(dash.exit_code, 0) << dash.out << dash.err;
-  if (up.out.find("skipping stereo-depth") != std::string::npos)
-    std::printf("  stereo-depth kill case: not run, the simulator has no camera yet\n");
+  const bool stereo = up.out.find("started stereo-depth") != std::string::npos;
+  if (!stereo) std::printf("  stereo-depth kill case: not run, the simulator has no camera yet\n");
 
   // Under way first.
   ASSERT_TRUE(pump_until([&] { return view_.total_sim() > 8 && view_.robot_driving(); }))
       << "the robot never drove; sim time " << view_.total_sim();
+
+  if (stereo) {  // stereo-depth: the front distance falls back to the forward sonars, no stop.
+    SCOPED_TRACE("stereo-depth");
+    ASSERT_TRUE(pump_until([&] { return view_.front_source == pmesh_SOURCE_STEREO; }))
+        << "the controller never used stereo";
+    view_.stopped_traces = 0;
+    Kill k = kill_service("stereo-depth");
+    ASSERT_TRUE(pump_until([&] { return view_.front_source == pmesh_SOURCE_SONAR; }))
+        << "the controller did not fall back to the sonar front";
+    print_safe(k, "the controller's front distance from the sonars");
+    check_status(k);
+    EXPECT_EQ(view_.stopped_traces, 0) << "the controller stopped instead of using the sonars";
+    start("stereo-depth");
+    ASSERT_TRUE(pump_until([&] { return view_.front_source == pmesh_SOURCE_STEREO; }))
+        << "the controller did not use stereo again";
+    run_sim_for(5);
+  }
 
   {  // fuzzy-controller: the bridge's command timeout (0.5 s) stops the robot.
     SCOPED_TRACE("fuzzy-controller");

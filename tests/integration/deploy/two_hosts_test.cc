@@ -3,10 +3,12 @@
 // "serial port", fuzzy-controller) in one, the host-pc profile in the other, each with a
 // Cyclone profile for that link alone (the veth interface, no multicast, unicast discovery to
 // the two veth addresses). Checked across the link: the host side sees the robot side's
-// heartbeats, and WheelCommands published on the host side drive the simulated robot (and
-// their end stops it, by the bridge's command timeout). Traffic stays inside the namespaces
-// this test creates; they and every process in them are removed afterwards, also on failure.
-// Skipped, saying why, where namespaces cannot be made (not root, no CAP_NET_ADMIN).
+// heartbeats, WheelCommands published on the host side drive the simulated robot (and their
+// end stops it, by the bridge's command timeout), and, when the simulator has a camera, its
+// StereoFrames reach stereo-depth on the host side, whose results reach the robot side. Traffic
+// stays inside the namespaces this test creates; they and every process in them are removed
+// afterwards, also on failure. Skipped, saying why, where namespaces cannot be made (not root, no
+// CAP_NET_ADMIN).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -150,9 +152,28 @@ TEST(TwoHosts, OnboardAndHostPcProfilesAcrossAVethLink) {
   // The robot: the simulator, its ARCOS on a pseudo-terminal as a real P3-AT's serial port.
   Launcher robot_side(dir + "/robot", env_a, net.exec_in_a());
   const std::string tty = dir + "/robot/ttyP3AT";
-  RunResult r = robot_side.run({"start", "pioneer-sim", "--headless", "--world",
-                                std::string(PMESH_SOURCE_DIR) + "/sim_ode/worlds/empty_room.yaml",
-                                "--port", "8101", "--pty", tty, "--speed", "2", "--seed", "1"});
+  // With a simulated camera, its frames go to stereo-depth on the host PC, across the link.
+  const bool camera =
+      contains(run_program({program("pioneer-sim"), "--help"}).out, "--write-camera-calibration");
+  const std::string calibration = dir + "/robot/camera.yaml";
+  std::vector<std::string> sim = {"start",
+                                  "pioneer-sim",
+                                  "--headless",
+                                  "--world",
+                                  std::string(PMESH_SOURCE_DIR) + "/sim_ode/worlds/corridor.yaml",
+                                  "--port",
+                                  "8101",
+                                  "--pty",
+                                  tty,
+                                  "--speed",
+                                  "2",
+                                  "--seed",
+                                  "1"};
+  if (camera) {
+    sim.push_back("--write-camera-calibration");
+    sim.push_back(calibration);
+  }
+  RunResult r = robot_side.run(sim);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
 
   Launcher onboard(dir + "/onboard", env_a, net.exec_in_a());
@@ -161,7 +182,7 @@ TEST(TwoHosts, OnboardAndHostPcProfilesAcrossAVethLink) {
   EXPECT_TRUE(contains(r.out, "Cyclone profile " + cdds_a)) << r.out;
 
   Launcher host_pc(dir + "/host-pc", env_b, net.exec_in_b());
-  r = host_pc.run({"up", "host-pc"});
+  r = host_pc.run({"up", "host-pc", "--set", "calibration=" + calibration});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   std::printf("%s", r.out.c_str());
   EXPECT_TRUE(contains(r.out, "started pioneer-dashboard")) << r.out;
@@ -178,6 +199,22 @@ TEST(TwoHosts, OnboardAndHostPcProfilesAcrossAVethLink) {
   std::printf("host-pc status:\n%s", status.c_str());
   ASSERT_TRUE(elsewhere(status, "sip-bridge")) << status;
   EXPECT_TRUE(elsewhere(status, "fuzzy-controller")) << status;
+
+  if (camera) {  // StereoFrame A -> B, StereoObstacle B -> A: read on the robot side.
+    EXPECT_TRUE(contains(r.out, "started stereo-depth")) << r.out;
+    std::vector<std::string> obstacles = net.exec_in_a();
+    for (const std::string& a :
+         {program("pmesh-topic"), std::string("--domain"), std::to_string(domain),
+          std::string("--robot"), robot, std::string("--cdds-config"), cdds_a, std::string("echo"),
+          std::string("StereoObstacle"), std::string("--count"), std::string("3"),
+          std::string("--timeout"), std::string("30")})
+      obstacles.push_back(a);
+    const RunResult seen = run_program(obstacles, 40s);
+    EXPECT_EQ(seen.exit_code, 0) << "no StereoObstacle from the host PC reached the robot side: "
+                                 << seen.err;
+  } else {
+    std::printf("StereoFrame across the link: not checked, the simulator has no camera yet\n");
+  }
 
   // The host PC drives: the onboard controller steps aside, WheelCommands cross the link.
   r = onboard.run({"stop", "fuzzy-controller"});
