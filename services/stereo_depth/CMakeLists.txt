@@ -18,6 +18,7 @@ add_library(pmesh_stereo STATIC
   rectifier.cc
   stereo_calibration.cc
   stereo_pipeline.cc
+  stereo_presets.cc
   synthetic_scene.cc
   triangulator.cc
   window_matcher.cc)

@@ -14,6 +14,7 @@ void add(AccuracyFigures& f, float d, float truth) {
   const double e = std::abs(d - truth);
   f.mean_abs_error += e;
   if (e <= 1.0) ++f.within_1px;
+  if (e > 3.0) ++f.gross;
 }
 
 void finish(AccuracyFigures& f) {

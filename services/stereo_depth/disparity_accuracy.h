@@ -17,9 +17,13 @@ struct AccuracyFigures {
   std::size_t pixels = 0;      // pixels evaluated (ground truth known)
   std::size_t matched = 0;     // of those, with a disparity
   std::size_t within_1px = 0;  // of the matched, |d - truth| <= 1
+  std::size_t gross = 0;       // of the matched, |d - truth| > 3 (a wrong peak, not noise)
   double mean_abs_error = 0;   // over the matched, pixels
   double matched_share() const { return pixels ? double(matched) / double(pixels) : 0; }
   double within_share() const { return matched ? double(within_1px) / double(matched) : 0; }
+  // Gross errors as a share of all pixels evaluated, so that matchers compared on the same
+  // pixels compare their counts (matching less cannot hide behind a smaller denominator).
+  double gross_share() const { return pixels ? double(gross) / double(pixels) : 0; }
 };
 
 // Sparse matches against `truth` (CV_32F): `pixels` are all the contour pixels searched.

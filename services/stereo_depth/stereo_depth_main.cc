@@ -8,6 +8,7 @@
 #include "idl/service/service_context.h"
 #include "services/stereo_depth/frame_source.h"
 #include "services/stereo_depth/stereo_depth_service.h"
+#include "services/stereo_depth/stereo_presets.h"
 
 int main(int argc, char** argv) {
   using namespace pmesh::stereo;
@@ -43,9 +44,12 @@ int main(int argc, char** argv) {
   app.add_option(
          "--mode", mode,
          "matcher preset: published (raw cosine, exactly the paper), ncc (zero-mean windows), best "
-         "(NCC + sub-pixel + left-right check + coarse-to-fine + no horizontal edges)")
+         "(NCC + sub-pixel + left-right check + coarse-to-fine + no horizontal edges + uniqueness)")
       ->check(CLI::IsMember({"published", "ncc", "best"}))
       ->capture_default_str();
+  float uniqueness = -1;
+  app.add_option("--uniqueness", uniqueness,
+                 "uniqueness margin, percent (0 off; default: the preset's, 100 in best)");
   app.add_option("--window", p.matcher.window, "matching window N (odd)")->capture_default_str();
   app.add_option("--min-disparity", p.matcher.min_disparity)->capture_default_str();
   app.add_option("--max-disparity", p.matcher.max_disparity)->capture_default_str();
@@ -87,13 +91,8 @@ int main(int argc, char** argv) {
     p.front.roi_right = roi[2];
     p.front.roi_bottom = roi[3];
   }
-  if (mode != "published") p.matcher.zero_mean = true;
-  if (mode == "best") {
-    p.matcher.subpixel = true;
-    p.matcher.lr_check = true;
-    p.matcher.coarse_to_fine = true;
-    p.contours.max_edge_slope = 2.0;
-  }
+  apply_preset(mode, p);
+  if (uniqueness >= 0) p.matcher.uniqueness = uniqueness;
   if (left.empty() != right.empty()) {
     std::fprintf(stderr, "stereo-depth: --left and --right go together\n");
     return 2;

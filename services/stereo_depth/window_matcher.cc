@@ -18,6 +18,29 @@ int round_up8(int k) {
   return (k + 7) & ~7;
 }
 
+// The uniqueness test proper: the runner-up's dissimilarity must exceed the best's by the margin
+// (percent), and by more than float rounding (exact ties of identical windows come out a few
+// units of the last place apart, and a cosine can round to a hair above 1).
+bool distinct(float best, float runner_up, float margin_percent) {
+  return (1 - runner_up) > (1 - best) * (1 + 0.01f * margin_percent) + 1e-4f;
+}
+
+// The best of `count` scores outside the peak at k: the peak is k's neighbours and, beyond them,
+// the run over which the score keeps falling. -2 when nothing is left outside it.
+float runner_up(const float* s, int count, int k) {
+  int a = k - 1, b = k + 1;
+  while (a > 0 && s[a - 1] <= s[a])
+    --a;
+  while (b < count - 1 && s[b + 1] <= s[b])
+    ++b;
+  float r = -2;
+  for (int i = 0; i < a; ++i)
+    r = std::max(r, s[i]);
+  for (int i = b + 1; i < count; ++i)
+    r = std::max(r, s[i]);
+  return r;
+}
+
 }  // namespace
 
 // One image prepared for matching: its pixels as 16-bit pairs (see internal/matcher_kernels.h) in
@@ -144,6 +167,7 @@ struct WindowMatcher::CoarseCache {
     uint32_t stamp = 0;  // the frame it was computed in; 0 never
     int16_t best = 0;    // the best coarse disparity
     uint8_t count = 0;   // candidates found (0: none, a flat window)
+    uint8_t unique = 1;  // the best passed the uniqueness test
   };
   int width = 0;
   int height = 0;
@@ -176,6 +200,9 @@ WindowMatcher::WindowMatcher(MatcherOptions options)
     throw std::invalid_argument("coarse candidates must be between 1 and 16");
   }
   if (options_.fine_radius < 1) throw std::invalid_argument("fine radius must be at least 1");
+  if (options_.uniqueness < 0 || options_.uniqueness > 1000) {
+    throw std::invalid_argument("uniqueness must lie in [0, 1000] percent");
+  }
   scores_.resize(static_cast<std::size_t>(round_up8(options_.max_disparity + 1) + 16));
   dots_.resize(scores_.size());
 }
@@ -205,12 +232,20 @@ void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
   }
 }
 
+bool WindowMatcher::is_unique(const float* s, int count, int k) const {
+  if (options_.uniqueness <= 0) return true;
+  const float other = runner_up(s, count, k);
+  if (other <= -2) return true;
+  return distinct(s[k], other, options_.uniqueness);
+}
+
 void WindowMatcher::coarse_candidates(const Level& source, const Level& target, CoarseCache& cache,
                                       int x, int y, bool forward, const int*& candidates,
-                                      int& count) {
+                                      int& count, bool* unique) {
   int* out = coarse_out_;
   candidates = out;
   count = 0;
+  if (unique != nullptr) *unique = true;
   const int xc = x / 2;
   const int yc = y / 2;
   const int h = source.h;
@@ -219,6 +254,7 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   CoarseCache::Entry& entry = cache.entries[idx];
   if (entry.stamp == frame_) {
     count = entry.count;
+    if (unique != nullptr) *unique = entry.unique != 0;
     if (cache.slots == 1) {
       out[0] = entry.best;
     } else {
@@ -229,6 +265,7 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   }
   entry.stamp = frame_;
   entry.count = 0;
+  entry.unique = 1;
   internal::CandidateRun run;
   if (!source.window_at(xc, yc, run)) return;
   // Coarse disparity D stands for 2 D - 1 .. 2 D + 1 at full resolution, and the fine search
@@ -246,11 +283,14 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   const int slots = cache.slots;
   if (slots == 1) {
     // The global maximum is the best local maximum: a plain argmax.
-    const int j = jlo + kernel_.best(run, dots_.data(), s).k;
+    const int k = kernel_.best(run, dots_.data(), s).k;
+    const int j = jlo + k;
     out[0] = forward ? xc - j : j - xc;
     count = 1;
     entry.best = static_cast<int16_t>(out[0]);
     entry.count = 1;
+    entry.unique = is_unique(s, k_count, k) ? 1 : 0;
+    if (unique != nullptr) *unique = entry.unique != 0;
     return;
   }
   // The best local maxima of the coarse scores.
@@ -280,17 +320,25 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
     dst[i] = static_cast<int16_t>(out[i]);
   entry.best = static_cast<int16_t>(out[0]);
   entry.count = static_cast<uint8_t>(n);
+  if (n > 0) {
+    const int k = (forward ? xc - out[0] : xc + out[0]) - jlo;
+    entry.unique = is_unique(s, k_count, k) ? 1 : 0;
+  }
+  if (unique != nullptr) *unique = entry.unique != 0;
 }
 
 bool WindowMatcher::search(const Level& source, const Level& target, const Level* coarse_source,
                            const Level* coarse_target, CoarseCache* cache, int x, int y,
-                           bool forward, float& disparity, int& integer_disparity, float& score) {
+                           bool forward, float& disparity, int& integer_disparity, float& score,
+                           bool* unique) {
   const int h = source.h;
   score = -2;
   const int* coarse = nullptr;
   int coarse_count = 0;
+  bool coarse_unique = true;
   if (coarse_source != nullptr) {
-    coarse_candidates(*coarse_source, *coarse_target, *cache, x, y, forward, coarse, coarse_count);
+    coarse_candidates(*coarse_source, *coarse_target, *cache, x, y, forward, coarse, coarse_count,
+                      &coarse_unique);
   }
   internal::CandidateRun run;
   if (!source.window_at(x, y, run)) return false;
@@ -299,6 +347,8 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
   float* s = scores_.data();
   int best_j = -1;
   float best = -2, before = -2, after = -2;
+  float second = -2;  // the runner-up of the uniqueness test
+  const bool test_unique = unique != nullptr && options_.uniqueness > 0;
   bool have_neighbours = false;
 
   auto scan = [&](int dlo, int dhi) {
@@ -308,7 +358,19 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
     jhi = std::min(jhi, target.width - 1 - h);
     if (jhi < jlo) return;
     target.candidates_at(y, jlo, jhi - jlo + 1, run);
+    const int count = jhi - jlo + 1;
     const internal::BestCandidate c = kernel_.best(run, dots_.data(), s);
+    if (test_unique) {
+      // Across runs (several coarse candidates), another run's best is a competitor unless it is
+      // the best's neighbour.
+      const float run_second = runner_up(s, count, c.k);
+      if (c.score > best) {
+        const bool far = best_j >= 0 && std::abs(best_j - (jlo + c.k)) > 1;
+        second = std::max(run_second, far ? best : second);
+      } else if (std::abs(jlo + c.k - best_j) > 1) {
+        second = std::max(second, c.score);
+      }
+    }
     // A later run replaces the best only when strictly better, as one scan over both would.
     if (c.score > best) {
       best = c.score;
@@ -329,6 +391,11 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
   }
   if (best_j < 0) return false;
   score = best;
+  if (unique != nullptr) {
+    *unique = coarse_unique;
+    if (test_unique && second > -2)
+      *unique = *unique && distinct(best, second, options_.uniqueness);
+  }
   integer_disparity = forward ? x - best_j : best_j - x;
   float j = static_cast<float>(best_j);
   if (options_.subpixel && have_neighbours) {
@@ -364,11 +431,13 @@ WindowMatcher::Outcome WindowMatcher::match_pixel(cv::Point p, Match& out) {
   }
   float d = 0, score = 0;
   int di = 0;
+  bool unique = true;
   if (!search(left, levels_[1], c2f ? &levels_[2] : nullptr, c2f ? &levels_[3] : nullptr,
-              &caches_[0], p.x, p.y, true, d, di, score)) {
+              &caches_[0], p.x, p.y, true, d, di, score, &unique)) {
     return score <= -2 ? Outcome::kFlat : Outcome::kBelowThreshold;
   }
   if (score < options_.threshold) return Outcome::kBelowThreshold;
+  if (!unique) return Outcome::kAmbiguous;
   if (options_.lr_check && c2f && !options_.lr_full_reverse) {
     // The reverse search at the coarse level only: its disparity, doubled, must agree with the
     // forward one. As accurate on Aloe as refining it too, for half the cost of the check.
@@ -419,6 +488,9 @@ void WindowMatcher::match(const std::vector<cv::Point>& pixels, std::vector<Matc
         break;
       case Outcome::kLrRejected:
         ++local.lr_rejected;
+        break;
+      case Outcome::kAmbiguous:
+        ++local.ambiguous;
         break;
       case Outcome::kOutside:
         break;

@@ -12,7 +12,11 @@
 //                   the coarse level unless lr_full_reverse: on Aloe that is as accurate, and
 //                   half the check's cost);
 //   coarse_to_fine  fewer, better candidates: search a half-resolution pair first, then only
-//                   around its best few disparities at full resolution.
+//                   around its best few disparities at full resolution;
+//   uniqueness      reject ambiguous matches (repetitive texture): the best cosine must beat the
+//                   best one outside its own peak by a margin, as StereoBM's uniqueness ratio
+//                   does; the same test at the coarse level (over the whole range) and at the
+//                   full level (over the candidates searched there).
 // Speed: window norms and sums come from one pass of running sums per frame; the inner loop is an
 // exact 16-bit integer multiply-add over contiguous candidate positions of one image row, two
 // window columns per instruction, in the widest vectors the CPU has (internal/matcher_kernels.h),
@@ -44,6 +48,12 @@ struct MatcherOptions {
   int coarse_candidates = 1;  // coarse disparities refined at full resolution
   int fine_radius = 3;        // full-resolution pixels searched around each coarse candidate
   int coarse_window = 0;      // window at half resolution, odd; 0: about half the full window
+  // Uniqueness, in percent (0 = off): a match is kept only when the runner-up's dissimilarity
+  // (1 - cosine) exceeds the best's by this share, (1 - runner_up) > (1 - best) (1 + u / 100).
+  // The runner-up is the best cosine outside the best's own peak (the run of candidates on
+  // either side of it over which the cosine keeps falling), so a broad peak is not ambiguous,
+  // two near-equal peaks a period apart are.
+  float uniqueness = 0;
 };
 
 struct Match {
@@ -59,6 +69,7 @@ struct MatchStats {
   std::size_t flat = 0;             // window without contrast: cosine undefined
   std::size_t below_threshold = 0;  // best cosine under the threshold
   std::size_t lr_rejected = 0;      // failed the left-right check
+  std::size_t ambiguous = 0;        // failed the uniqueness test
 };
 
 class WindowMatcher {
@@ -91,17 +102,21 @@ class WindowMatcher {
  private:
   struct Level;
   struct CoarseCache;
-  enum class Outcome { kMatched, kFlat, kBelowThreshold, kLrRejected, kOutside };
+  enum class Outcome { kMatched, kFlat, kBelowThreshold, kLrRejected, kAmbiguous, kOutside };
 
   Outcome match_pixel(cv::Point p, Match& out);
   void prefetch_pixel(cv::Point p) const;
   // Best disparity of the window at (x, y) of `source`, searched in `target` (forward: right
   // candidates at x - d; reverse: left candidates at x + d). Returns false for a flat window.
+  // `unique` (may be null) tells whether the best passed the uniqueness test at both levels.
   bool search(const Level& source, const Level& target, const Level* coarse_source,
               const Level* coarse_target, CoarseCache* cache, int x, int y, bool forward,
-              float& disparity, int& integer_disparity, float& score);
+              float& disparity, int& integer_disparity, float& score, bool* unique = nullptr);
+  // `unique` (may be null): whether the best coarse disparity passed the uniqueness test.
   void coarse_candidates(const Level& source, const Level& target, CoarseCache& cache, int x, int y,
-                         bool forward, const int*& candidates, int& count);
+                         bool forward, const int*& candidates, int& count, bool* unique = nullptr);
+  // The uniqueness test on the best `best` of `count` scores `s`, at position `k`.
+  bool is_unique(const float* s, int count, int k) const;
 
   MatcherOptions options_;
   const internal::MatcherKernels& kernel_;

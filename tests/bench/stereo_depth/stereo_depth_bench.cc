@@ -20,6 +20,7 @@
 #include "services/stereo_depth/edge_detector.h"
 #include "services/stereo_depth/internal/matcher_kernels.h"
 #include "services/stereo_depth/stereo_pipeline.h"
+#include "services/stereo_depth/stereo_presets.h"
 #include "services/stereo_depth/synthetic_scene.h"
 
 namespace {
@@ -45,7 +46,7 @@ const Pair& pair() {
       out.right = aloe.right.rowRange(top, top + 480).clone();
     } else {
       SyntheticScene scene;
-      scene.boxes.push_back({-0.3, 0.3, -0.2, 0.4, 1.4});
+      scene.boxes.push_back({-0.3, 0.3, -0.2, 0.4, 1.4, {}});
       const SyntheticPair s = render_scene(scene);
       out.left = s.left;
       out.right = s.right;
@@ -59,7 +60,16 @@ const Pair& pair() {
   return p;
 }
 
-enum Mode { kPublished, kNcc, kNccSubpixelLr, kBest, kBestNoCoarse, kBestCanny40, kBestCanny60 };
+enum Mode {
+  kPublished,
+  kNcc,
+  kNccSubpixelLr,
+  kBest,
+  kBestNoCoarse,
+  kBestCanny40,
+  kBestCanny60,
+  kBestNoUniqueness
+};
 
 PipelineOptions options(Mode mode) {
   PipelineOptions o;
@@ -75,7 +85,12 @@ PipelineOptions options(Mode mode) {
   o.matcher.subpixel = o.matcher.lr_check =
       mode == kNccSubpixelLr || mode == kBest || mode == kBestNoCoarse;
   if (mode == kBest || mode == kBestNoCoarse) o.contours.max_edge_slope = 2.0;
-  o.matcher.coarse_to_fine = mode == kBest;
+  o.matcher.coarse_to_fine = mode == kBest || mode == kBestNoUniqueness;
+  if (mode == kBest || mode == kBestNoCoarse) o.matcher.uniqueness = kBestUniqueness;
+  if (mode == kBestNoUniqueness) {
+    o.matcher.subpixel = o.matcher.lr_check = true;
+    o.contours.max_edge_slope = 2.0;
+  }
   return o;
 }
 
@@ -112,6 +127,7 @@ BENCHMARK(BM_Pipeline)
     ->Arg(kBest)
     ->Arg(kBestCanny40)
     ->Arg(kBestCanny60)
+    ->Arg(kBestNoUniqueness)
     ->Unit(benchmark::kMillisecond);
 
 void BM_StereoBM(benchmark::State& state) {
@@ -170,6 +186,7 @@ void BM_SpeedupOverStereoBM(benchmark::State& state) {
 BENCHMARK(BM_SpeedupOverStereoBM)
     ->ArgName("mode")
     ->Arg(kBest)
+    ->Arg(kBestNoUniqueness)
     ->Arg(kBestCanny40)
     ->Unit(benchmark::kMillisecond);
 

@@ -32,7 +32,7 @@ Scene write_scene(const std::string& tag) {
   Scene s;
   s.dir = pmesh::testing::temp_dir(tag);
   stereo::SyntheticScene scene;
-  scene.boxes.push_back({-0.25, 0.25, 0.4 - 0.5, 0.4, 1.4});
+  scene.boxes.push_back({-0.25, 0.25, 0.4 - 0.5, 0.4, 1.4, {}});
   const stereo::SyntheticPair pair = stereo::render_scene(scene);
   s.left = s.dir + "/left.png";
   s.right = s.dir + "/right.png";

@@ -85,7 +85,7 @@ double front_distance_error(const PipelineOptions& o, double distance) {
   SyntheticScene scene;
   // A box 0.5 m wide and 0.5 m tall standing on the floor, `distance` ahead of the robot.
   scene.boxes.push_back(
-      {-0.25, 0.25, o.mount.height_m - 0.5, o.mount.height_m, distance - o.mount.forward_m});
+      {-0.25, 0.25, o.mount.height_m - 0.5, o.mount.height_m, distance - o.mount.forward_m, {}});
   const SyntheticPair pair = render_scene(scene);
   StereoPipeline pipeline(pair.calibration, o);
   const StereoResult& r = pipeline.process(pair.left, pair.right);

@@ -12,7 +12,7 @@ namespace {
 
 SyntheticPair box_pair() {
   SyntheticScene scene;
-  scene.boxes.push_back({-0.3, 0.3, -0.2, 0.4, 1.4});
+  scene.boxes.push_back({-0.3, 0.3, -0.2, 0.4, 1.4, {}});
   return render_scene(scene);
 }
 
