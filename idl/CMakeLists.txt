@@ -4,6 +4,7 @@
 #                  no C++ binding)
 #   pmesh_runtime  the one typed C++ layer over Cyclone: Participant, Topic<T>, Writer<T>,
 #                  Reader<T>, QoS profiles, status counters
+#   pmesh_security a DDS Security set's files and Cyclone's <Security> section (no DDS)
 #   pmesh_service  the service skeleton: common flags, signals, heartbeat, logging
 #   pmesh_json     every topic type to and from JSON, and the registry of topics by name
 #   pmesh-topic    the mesh's topic tool (list, echo, hz, pub)
@@ -36,7 +37,19 @@ add_library(pmesh_runtime
   runtime/participant.cc
   runtime/qos_profile.cc)
 target_include_directories(pmesh_runtime PUBLIC ${PROJECT_SOURCE_DIR} ${PMESH_GENERATED_DIR})
-target_link_libraries(pmesh_runtime PUBLIC pmesh_types CycloneDDS::ddsc Threads::Threads)
+target_link_libraries(pmesh_runtime PUBLIC pmesh_types CycloneDDS::ddsc Threads::Threads
+                                     PRIVATE pmesh_security ${CMAKE_DL_LIBS})
+# Cyclone's DDS Security plugins: Debian ships them beside libddsc, in libddsc0debian/.
+get_target_property(PMESH_DDSC_LOCATION CycloneDDS::ddsc LOCATION)
+get_filename_component(PMESH_DDSC_DIR "${PMESH_DDSC_LOCATION}" DIRECTORY)
+find_path(PMESH_DDS_SECURITY_PLUGIN_DIR libdds_security_auth.so
+          HINTS ${PMESH_DDSC_DIR}/libddsc0debian ${PMESH_DDSC_DIR} NO_DEFAULT_PATH)
+if(PMESH_DDS_SECURITY_PLUGIN_DIR)
+  target_compile_definitions(pmesh_runtime PRIVATE
+                             PMESH_DDS_SECURITY_PLUGIN_DIR="${PMESH_DDS_SECURITY_PLUGIN_DIR}")
+else()
+  message(WARNING "Cyclone DDS security plugins not found: --security will look at run time")
+endif()
 
 add_library(pmesh_service
   service/common_options.cc

@@ -1,11 +1,21 @@
 #include "idl/runtime/cyclone_config.h"
 
+#include <dds/dds.h>
+#include <dlfcn.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "idl/runtime/internal/loopback_profile.h"
+#include "idl/security/security_set.h"
+
+#ifndef PMESH_DDS_SECURITY_PLUGIN_DIR
+#define PMESH_DDS_SECURITY_PLUGIN_DIR ""
+#endif
 
 namespace pmesh {
 
@@ -29,6 +39,43 @@ std::string resolve_cyclone_config(const std::string& path) {
                              "': no <CycloneDDS> element; not a Cyclone config file");
   }
   return text.str();
+}
+
+std::string resolve_cyclone_config(const std::string& path, const std::string& security_dir,
+                                   const std::string& identity) {
+  std::string text = resolve_cyclone_config(path);
+  if (security_dir.empty()) return text;
+  const SecuritySet set(security_dir, identity);
+  const SecurityPlugins plugins = SecurityPlugins::in_directory(security_plugin_dir());
+  return SecuritySet::with_security(text, set.security_element(plugins));
+}
+
+std::string security_plugin_dir() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> candidates;
+  if (const char* env = std::getenv("PMESH_DDS_SECURITY_PLUGIN_DIR"); env && *env) {
+    candidates.emplace_back(env);
+  } else {
+    if (*PMESH_DDS_SECURITY_PLUGIN_DIR) candidates.emplace_back(PMESH_DDS_SECURITY_PLUGIN_DIR);
+    // Where this process's libddsc really is: the robot's install may differ from the build host.
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&dds_create_domain), &info) && info.dli_fname) {
+      const fs::path lib_dir = fs::path(info.dli_fname).parent_path();
+      candidates.push_back((lib_dir / "libddsc0debian").string());
+      candidates.push_back(lib_dir.string());
+    }
+  }
+  std::string looked;
+  for (const auto& dir : candidates) {
+    std::error_code ec;
+    if (fs::exists(fs::path(dir) / "libdds_security_auth.so", ec)) return dir;
+    looked += (looked.empty() ? "" : ", ") + dir;
+  }
+  throw SecuritySetError(
+      "Cyclone DDS security plugins (libdds_security_auth.so, _ac.so, _crypto.so) not found; "
+      "looked in " +
+      (looked.empty() ? std::string("no directory") : looked) +
+      " (Debian package libddsc0debian; or set PMESH_DDS_SECURITY_PLUGIN_DIR)");
 }
 
 }  // namespace pmesh

@@ -19,12 +19,14 @@ class Participant::Domain {
   Domain(const Domain&) = delete;
   Domain& operator=(const Domain&) = delete;
 
-  static std::shared_ptr<Domain> get(int id, const std::string& config_path) {
+  static std::shared_ptr<Domain> get(int id, const ParticipantConfig& config) {
     static std::mutex mutex;
     static std::map<int, std::weak_ptr<Domain>> domains;
     std::lock_guard lock(mutex);
     if (auto existing = domains[id].lock()) return existing;
-    auto created = std::make_shared<Domain>(id, resolve_cyclone_config(config_path));
+    auto created = std::make_shared<Domain>(
+        id, resolve_cyclone_config(config.cyclone_config_path, config.security_dir,
+                                   config.security_identity));
     domains[id] = created;
     return created;
   }
@@ -38,10 +40,17 @@ Participant::Participant(ParticipantConfig config) : config_(std::move(config)) 
     throw std::invalid_argument("DDS domain id " + std::to_string(config_.domain_id) +
                                 " is out of range 0..230 (Cyclone's port numbering)");
   }
-  domain_ = Domain::get(config_.domain_id, config_.cyclone_config_path);
+  domain_ = Domain::get(config_.domain_id, config_);
+  std::string what = "creating DDS participant on domain " + std::to_string(config_.domain_id);
+  if (!config_.security_dir.empty()) {
+    // Cyclone's security plugins log their reason (an expired certificate, a bad signature, a
+    // subject the permissions do not name) just before; say which files they were judging.
+    what += " with DDS Security identity '" + config_.security_identity + "' of the set " +
+            config_.security_dir + " (refused by the security plugins: see their reason above)";
+  }
   participant_ = Entity(check_dds(
       dds_create_participant(static_cast<dds_domainid_t>(config_.domain_id), nullptr, nullptr),
-      "creating DDS participant on domain " + std::to_string(config_.domain_id)));
+      what));
 }
 
 Participant::~Participant() {

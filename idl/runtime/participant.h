@@ -20,6 +20,10 @@ struct ParticipantConfig {
   std::string cyclone_config_path;  // empty: PMESH_CDDS_CONFIG, else the built-in loopback profile
   std::string robot = "pioneer";    // default key for samples this process writes
   std::vector<QosOverride> qos_overrides;
+  // DDS Security: the set's directory (empty: no security) and the identity in it. The first
+  // participant of a domain in a process decides; later ones share its configuration.
+  std::string security_dir;
+  std::string security_identity;
 };
 
 class Participant {

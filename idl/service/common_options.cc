@@ -9,6 +9,8 @@ ParticipantConfig CommonOptions::participant_config() const {
   config.domain_id = domain;
   config.robot = robot;
   config.cyclone_config_path = cdds_config;
+  config.security_dir = security_dir;
+  config.security_identity = security_identity;
   for (const auto& spec : qos)
     config.qos_overrides.push_back(parse_qos_override(spec));
   return config;
@@ -29,6 +31,17 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
                  "Cyclone DDS XML config file (default: PMESH_CDDS_CONFIG, else the built-in "
                  "loopback profile)")
       ->check(CLI::ExistingFile);
+  if (options.security_identity.empty()) options.security_identity = program;
+  app.add_option("--security", options.security_dir,
+                 "DDS Security: the set made by deploy/security/make-security-set (its CA "
+                 "certificates, governance and one directory per identity). Without it the "
+                 "program joins the mesh unsecured.")
+      ->envname("PMESH_SECURITY_DIR")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--security-identity", options.security_identity,
+                 "DDS Security: the identity to use from the set (a directory in it)")
+      ->envname("PMESH_SECURITY_IDENTITY")
+      ->capture_default_str();
   app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}))
       ->capture_default_str();

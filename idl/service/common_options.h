@@ -1,5 +1,5 @@
-// The flags every mesh program shares: --domain, --robot, --cdds-config, --log-level, --qos,
-// --help and --version.
+// The flags every mesh program shares: --domain, --robot, --cdds-config, --security,
+// --security-identity, --log-level, --qos, --help and --version.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,7 +16,9 @@ struct CommonOptions {
   std::string robot = "pioneer";
   std::string cdds_config;  // empty: PMESH_CDDS_CONFIG, else the built-in loopback profile
   std::string log_level = "info";
-  std::vector<std::string> qos;  // raw --qos specs, parsed by participant_config()
+  std::vector<std::string> qos;   // raw --qos specs, parsed by participant_config()
+  std::string security_dir;       // DDS Security set (make-security-set); empty: no security
+  std::string security_identity;  // the identity in it; add_common_options sets the program's
 
   // The participant configuration these flags describe; throws std::invalid_argument on a bad
   // --qos spec.
