@@ -6,6 +6,7 @@
 #                  Reader<T>, QoS profiles, status counters
 #   pmesh_service_loop  the service loop without DDS: EventLoop (poll on fds, timers, wakes) and
 #                  the shutdown signal
+#   pmesh_security a DDS Security set's files and Cyclone's <Security> section (no DDS)
 #   pmesh_service  the service skeleton: common flags, heartbeat, logging, the Executor (readers
 #                  on the service loop)
 #   pmesh_json     every topic type to and from JSON, and the registry of topics by name
@@ -42,7 +43,19 @@ target_include_directories(pmesh_runtime PRIVATE ${PMESH_GENERATED_DIR})
 pmesh_export_headers(pmesh_runtime HEADERS runtime/entity.h runtime/enum_names.h runtime/idl_fields.h runtime/loaned_samples.h
                      runtime/owned_sample.h runtime/reader.h runtime/topic.h runtime/topic_traits.h
                      runtime/writer.h)
-target_link_libraries(pmesh_runtime PUBLIC pmesh_types CycloneDDS::ddsc Threads::Threads)
+target_link_libraries(pmesh_runtime PUBLIC pmesh_types CycloneDDS::ddsc Threads::Threads
+                                     PRIVATE pmesh_security ${CMAKE_DL_LIBS})
+# Cyclone's DDS Security plugins: Debian ships them beside libddsc, in libddsc0debian/.
+get_target_property(PMESH_DDSC_LOCATION CycloneDDS::ddsc LOCATION)
+get_filename_component(PMESH_DDSC_DIR "${PMESH_DDSC_LOCATION}" DIRECTORY)
+find_path(PMESH_DDS_SECURITY_PLUGIN_DIR libdds_security_auth.so
+          HINTS ${PMESH_DDSC_DIR}/libddsc0debian ${PMESH_DDSC_DIR} NO_DEFAULT_PATH)
+if(PMESH_DDS_SECURITY_PLUGIN_DIR)
+  target_compile_definitions(pmesh_runtime PRIVATE
+                             PMESH_DDS_SECURITY_PLUGIN_DIR="${PMESH_DDS_SECURITY_PLUGIN_DIR}")
+else()
+  message(WARNING "Cyclone DDS security plugins not found: --security will look at run time")
+endif()
 
 # No DDS: unit-tested on its own (tests/unit/idl).
 add_library(pmesh_service_loop
