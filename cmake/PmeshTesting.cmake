@@ -7,10 +7,25 @@
 set(PMESH_TEST_DOMAIN_BASE 10 CACHE STRING "DDS domain id of the first test executable")
 set_property(GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN ${PMESH_TEST_DOMAIN_BASE})
 
+# The tests' own headers (fixtures, helpers shared between test folders), staged like a module's
+# (cmake/PmeshModules.cmake): every test and benchmark may include "tests/...".
+add_library(pmesh_test_headers INTERFACE)
+set(_pmesh_test_header_root ${PROJECT_BINARY_DIR}/include/pmesh_test_headers)
+file(REMOVE_RECURSE ${_pmesh_test_header_root})
+file(GLOB_RECURSE _pmesh_test_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*.h)
+foreach(h ${_pmesh_test_headers})
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${h})
+  get_filename_component(dir ${_pmesh_test_header_root}/${rel} DIRECTORY)
+  file(MAKE_DIRECTORY ${dir})
+  file(CREATE_LINK ${h} ${_pmesh_test_header_root}/${rel} SYMBOLIC)
+endforeach()
+target_include_directories(pmesh_test_headers INTERFACE ${_pmesh_test_header_root})
+
 function(_pmesh_add_gtest kind name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} pmesh_test_headers GTest::gtest GTest::gmock
+                                        GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE PMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              PMESH_BINARY_DIR="${PROJECT_BINARY_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

@@ -1,8 +1,7 @@
 # Fixtures for the topic types (a distinctive sample of each, a field-by-field comparison), shared
 # with the integration tests of the mesh runtime and of pmesh-topic.
 add_library(pmesh_topic_samples STATIC topic_samples.cc)
-target_link_libraries(pmesh_topic_samples PUBLIC pmesh_runtime GTest::gtest)
-pmesh_export_headers(pmesh_topic_samples)
+target_link_libraries(pmesh_topic_samples PUBLIC pmesh_runtime pmesh_test_headers GTest::gtest)
 
 pmesh_add_unit_test(idl_json_test
   SOURCES json_round_trip_test.cc json_errors_test.cc base64_test.cc field_list_test.cc
