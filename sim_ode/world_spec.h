@@ -1,10 +1,13 @@
 // WorldSpec: a simulated world described as plain data (what a world YAML file says): gravity,
-// floor friction, walls, boxes and cylinders with names, and where the robot starts. No ODE here;
-// World builds the bodies from it and TruthMonitor and the plotter read its 2D footprint.
+// floor friction, walls, boxes and cylinders with names, where the robot starts and its stereo
+// camera. No ODE here; World builds the bodies from it and TruthMonitor and the plotter read its
+// 2D footprint.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "sim_ode/stereo_rig_spec.h"
 
 namespace pmesh::sim {
 
@@ -40,6 +43,7 @@ struct WorldSpec {
   Pose2D start;
   std::vector<BoxSpec> boxes;  // walls first, then boxes, in file order
   std::vector<CylinderSpec> cylinders;
+  StereoRigSpec camera;  // the `camera:` section, or its defaults
 };
 
 }  // namespace pmesh::sim
