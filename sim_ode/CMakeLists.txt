@@ -1,10 +1,13 @@
 # sim_ode: the ODE 3D Pioneer 3-AT simulator.
 #   pmesh_sim_core  world, robot model, sonar, truth, trajectory picture: no DDS, no sockets
-#   pioneer-sim     the program: the core on a clock, the ARCOS server, SimTruth on DDS
+#   camera/         the stereo camera: rig model, CPU renderer, chessboards (pmesh_sim_camera)
+#   pioneer-sim     the program: the core on a clock, the ARCOS server, SimTruth and StereoFrame
+#                   on DDS
 #   arcos_server/   the robot's microcontroller as an ARCOS server (pmesh_arcos_server)
 pmesh_add_present_subdirectories()
 
 add_library(pmesh_sim_core
+  front_distance_truth.cc
   geometry2d.cc
   ode_library.cc
   odometry.cc
@@ -24,9 +27,14 @@ target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE PRIVATE yaml-cpp::yam
 add_library(pmesh_sim_truth sim_truth_publisher.cc)
 target_link_libraries(pmesh_sim_truth PUBLIC pmesh_sim_core pmesh_runtime)
 
+# The DDS adapter for the camera: rendered pairs out as StereoFrame.
+add_library(pmesh_sim_camera_publisher stereo_frame_publisher.cc)
+target_link_libraries(pmesh_sim_camera_publisher PUBLIC pmesh_sim_camera pmesh_runtime)
+
 add_library(pmesh_sim_runner sim_clock.cc sim_runner.cc)
 target_link_libraries(pmesh_sim_runner PUBLIC pmesh_sim_core pmesh_arcos_server spdlog::spdlog)
 
 add_executable(pioneer-sim main.cc)
 target_compile_definitions(pioneer-sim PRIVATE PMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(pioneer-sim PRIVATE pmesh_sim_runner pmesh_sim_truth pmesh_service CLI11::CLI11)
+target_link_libraries(pioneer-sim PRIVATE pmesh_sim_runner pmesh_sim_truth pmesh_sim_camera
+  pmesh_sim_camera_publisher pmesh_stereo pmesh_service CLI11::CLI11)

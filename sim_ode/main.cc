@@ -1,5 +1,7 @@
 // pioneer-sim: the ODE Pioneer 3-AT simulator, an ARCOS server like the real robot (or MobileSim)
-// and SimTruth on DDS. Thin: flags into configs, then SimRunner does the work.
+// and SimTruth and the stereo camera's StereoFrame on DDS. Thin: flags into configs, then
+// SimRunner does the work. Two tool modes write the camera's calibration or chessboard pairs and
+// exit without touching DDS.
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
@@ -11,9 +13,13 @@
 
 #include "idl/service/service_context.h"
 #include "sim_ode/arcos_server/arcos_server.h"
+#include "sim_ode/camera/chessboard_renderer.h"
+#include "sim_ode/camera/sim_camera.h"
+#include "sim_ode/camera/stereo_rig.h"
 #include "sim_ode/sim_runner.h"
 #include "sim_ode/sim_truth_publisher.h"
 #include "sim_ode/simulation.h"
+#include "sim_ode/stereo_frame_publisher.h"
 #include "sim_ode/trajectory_plotter.h"
 #include "sim_ode/world_loader.h"
 
@@ -59,6 +65,14 @@ int main(int argc, char** argv) {
   std::string png;
   double sonar_noise = 0.005;
   bool headless = false;
+  bool no_camera = false;
+  std::string camera_encoding = "mono8";
+  std::string camera_key = "front";
+  double camera_rate = 0;
+  bool camera_wait = false;
+  std::string write_calibration;
+  int chessboards = 0;
+  std::string chessboard_dir;
 
   CLI::App app{
       "pioneer-sim: ODE Pioneer 3-AT simulator serving ARCOS on TCP (like MobileSim), "
@@ -86,7 +100,47 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--headless", headless,
                "accepted for compatibility: there is no GUI, the simulator is always headless");
+  app.add_flag("--no-camera", no_camera, "do not render or publish the stereo camera");
+  app.add_option("--camera-encoding", camera_encoding, "StereoFrame encoding: mono8 or bgr8")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"mono8", "bgr8"}));
+  app.add_option("--camera-key", camera_key, "the StereoFrame camera key")->capture_default_str();
+  app.add_option("--camera-rate", camera_rate,
+                 "frames per simulated second (default: the world file's, else 10)")
+      ->check(CLI::Range(0.1, 100.0));
+  app.add_flag("--camera-wait", camera_wait,
+               "let the simulation wait for a frame still rendering instead of dropping the next "
+               "(every frame at its simulated time, even at --speed max)");
+  app.add_option("--write-camera-calibration", write_calibration,
+                 "write the camera's true calibration (stereo-calibrate's format) here and exit");
+  app.add_option("--render-chessboards", chessboards,
+                 "write N stereo pairs of a 9x6 chessboard and the true calibration to --out, exit")
+      ->check(CLI::Range(1, 500));
+  app.add_option("--out", chessboard_dir, "folder for --render-chessboards");
   CLI11_PARSE(app, argc, argv);
+
+  // Tool modes: no simulation, no DDS.
+  if (!write_calibration.empty() || chessboards > 0) {
+    try {
+      pmesh::sim::WorldSpec spec = pmesh::sim::load_world_file(resolve_world(world));
+      const pmesh::sim::StereoRig rig(spec.camera);
+      if (!write_calibration.empty()) {
+        rig.calibration().save(write_calibration);
+        std::printf("wrote the camera's true calibration to %s\n", write_calibration.c_str());
+      }
+      if (chessboards > 0) {
+        if (chessboard_dir.empty())
+          throw std::invalid_argument("--render-chessboards needs --out DIR");
+        const auto files = pmesh::sim::write_chessboard_set(rig, chessboards, chessboard_dir, seed);
+        std::printf("wrote %zu chessboard pairs, pairs.xml and true_calibration.yml to %s\n",
+                    files.size(), chessboard_dir.c_str());
+      }
+      return 0;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "pioneer-sim: %s\n", e.what());
+      return 2;
+    }
+  }
 
   pmesh::sim::RunOptions run_options;
   pmesh::sim::SimConfig sim_config;
@@ -103,7 +157,8 @@ int main(int argc, char** argv) {
 
   return pmesh::run_service("pioneer-sim", common, [&](pmesh::ServiceContext& ctx) {
     const std::string world_path = resolve_world(world);
-    const pmesh::sim::WorldSpec spec = pmesh::sim::load_world_file(world_path);
+    pmesh::sim::WorldSpec spec = pmesh::sim::load_world_file(world_path);
+    if (camera_rate > 0) spec.camera.rate_hz = camera_rate;
     pmesh::sim::Simulation sim(spec, sim_config);
 
     pmesh::sim::ArcosServerConfig server_config;
@@ -128,12 +183,40 @@ int main(int argc, char** argv) {
     ctx.set_state(pmesh_SERVICE_RUNNING, "simulating " + spec.name);
 
     pmesh::sim::SimRunner runner(sim, &server, run_options);
+    // The camera renders on its own thread; the loop only hands it the pose of each exposure.
+    std::unique_ptr<pmesh::sim::StereoFramePublisher> frames;
+    std::unique_ptr<pmesh::sim::SimCamera> camera;
+    if (!no_camera) {
+      frames = std::make_unique<pmesh::sim::StereoFramePublisher>(ctx.participant(), camera_key);
+      pmesh::sim::SimCameraOptions camera_options;
+      camera_options.format = camera_encoding == "bgr8" ? pmesh::sim::PixelFormat::Bgr8
+                                                        : pmesh::sim::PixelFormat::Mono8;
+      camera_options.seed = seed;
+      camera_options.wait_when_busy = camera_wait;
+      camera = std::make_unique<pmesh::sim::SimCamera>(
+          spec, camera_options, [&](const pmesh::sim::StereoImages& images) {
+            try {
+              frames->publish(images);
+            } catch (const std::exception& e) {
+              spdlog::error("StereoFrame {} not published: {}", images.index, e.what());
+            }
+          });
+      runner.set_after_slice([&](const pmesh::sim::Simulation& s) { camera->after_step(s); });
+      spdlog::info("camera '{}': {}x{} {} at {:.1f} Hz simulated, baseline {:.3f} m", camera_key,
+                   spec.camera.width, spec.camera.height, camera_encoding, spec.camera.rate_hz,
+                   spec.camera.baseline);
+    }
     const pmesh::sim::RunSummary summary =
         runner.run([&](std::chrono::nanoseconds d) { return ctx.wait_for(d); },
                    [&] { return ctx.stop_requested(); },
                    [&](const pmesh::sim::Simulation& s) { truth.publish(s); });
     server.poll(sim.sim_time());  // let the stop reach a client's last SIP
     spdlog::info("{}", summary.line());
+    if (camera) {
+      spdlog::info("camera: {} frames rendered ({:.1f} ms a pair), {} dropped while rendering",
+                   camera->frames_rendered(), camera->mean_render_ms(), camera->frames_dropped());
+      camera.reset();  // joins the worker before the publisher goes
+    }
     if (!png.empty()) {
       pmesh::sim::write_trajectory_png(png, spec, sim.trajectory().samples(),
                                        sim.truth().collisions());

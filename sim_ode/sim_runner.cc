@@ -40,6 +40,7 @@ RunSummary SimRunner::run(const SleepFn& sleep, const std::function<bool()>& sto
     while (sim_.sim_time() < slice_end)
       sim_.step();
     if (server_) server_->poll(sim_.sim_time());
+    if (after_slice_) after_slice_(sim_);
     if (sim_.sim_time() >= next_truth) {
       if (on_truth) on_truth(sim_);
       next_truth += options_.truth_period;

@@ -40,6 +40,10 @@ class SimRunner {
 
   SimRunner(Simulation& sim, ArcosServer* server, RunOptions options);
 
+  // Called after every slice of physics (and the ARCOS poll), e.g. for the camera to take an
+  // exposure; it must not block for long.
+  void set_after_slice(TruthFn fn) { after_slice_ = std::move(fn); }
+
   // Runs until the duration is reached or `sleep`/`stop` says to stop.
   RunSummary run(const SleepFn& sleep, const std::function<bool()>& stop, const TruthFn& on_truth);
 
@@ -47,6 +51,7 @@ class SimRunner {
   Simulation& sim_;
   ArcosServer* server_;
   RunOptions options_;
+  TruthFn after_slice_;
 };
 
 }  // namespace pmesh::sim

@@ -22,6 +22,8 @@ void fill_sim_truth(const Simulation& sim, pmesh_SimTruth& out,
   out.distance_travelled_m = static_cast<float>(t.distance_travelled);
   out.collision_count = t.collisions;
   out.in_contact = t.in_contact;
+  out.front_obstacle = t.front_distance.has_value();
+  out.front_distance_m = static_cast<float>(t.front_distance.value_or(0));
   contacts.clear();
   for (const auto& c : sim.truth().contacts()) {
     if (contacts.size() >= 16) break;  // the IDL bound

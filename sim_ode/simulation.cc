@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim_ode/front_distance_truth.h"
+
 namespace pmesh::sim {
 namespace {
 // Pose-based truth (clearance, distance, the trajectory) is refreshed every 10 simulated ms.
@@ -92,6 +94,9 @@ TruthState Simulation::truth_state() const {
   t.distance_travelled = truth_.distance_travelled();
   t.collisions = truth_.collision_count();
   t.in_contact = truth_.in_contact();
+  const StereoRigSpec& cam = spec().camera;
+  t.front_distance = true_front_distance(
+      spec(), t.pose, {cam.front_min_forward, cam.front_max_range, cam.front_half_width});
   return t;
 }
 

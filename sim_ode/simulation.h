@@ -9,9 +9,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "sim_ode/robot_port.h"
 #include "sim_ode/odometry.h"
 #include "sim_ode/pioneer3at.h"
+#include "sim_ode/robot_port.h"
 #include "sim_ode/sonar_ring.h"
 #include "sim_ode/trajectory_recorder.h"
 #include "sim_ode/truth_monitor.h"
@@ -48,6 +48,9 @@ struct TruthState {
   double distance_travelled = 0;
   uint32_t collisions = 0;
   bool in_contact = false;
+  // The nearest obstacle ahead in the camera's front region (world file's camera.front_region),
+  // forward from the robot's centre; nullopt when nothing is there (front_distance_truth.h).
+  std::optional<double> front_distance;
 };
 
 class Simulation : public RobotPort {

@@ -224,6 +224,8 @@ void visit_fields(V& v, pmesh_SimTruth& s) {
   v.field("collision_count", s.collision_count);
   v.field("in_contact", s.in_contact);
   v.sequence("contacts", s.contacts, 16);
+  v.field("front_obstacle", s.front_obstacle);
+  v.field("front_distance_m", s.front_distance_m);
 }
 
 template <class V>

@@ -104,9 +104,9 @@ std::vector<Pose3> chessboard_poses(const StereoRig& rig, const ChessboardRender
   const PinholeCamera& left = rig.left();
   std::vector<Pose3> poses;
   for (int attempt = 0; static_cast<int>(poses.size()) < count && attempt < 100000; ++attempt) {
-    const double z = 0.45 + 0.5 * uni(rng);
-    const double tilt_x = (uni(rng) * 2 - 1) * 40 * deg;
-    const double tilt_y = (uni(rng) * 2 - 1) * 40 * deg;
+    const double z = 0.6 + 0.7 * uni(rng);
+    const double tilt_x = (uni(rng) * 2 - 1) * 35 * deg;
+    const double tilt_y = (uni(rng) * 2 - 1) * 35 * deg;
     const double roll = (uni(rng) * 2 - 1) * 20 * deg;
     const double tu = left.width() * (0.2 + 0.6 * uni(rng));
     const double tv = left.height() * (0.2 + 0.6 * uni(rng));
@@ -125,6 +125,23 @@ std::vector<Pose3> chessboard_poses(const StereoRig& rig, const ChessboardRender
         double u = 0, v = 0;
         inside = inside && cam->project(p, u, v) && u > 12 && v > 12 && u < cam->width() - 13 &&
                  v < cam->height() - 13;
+      }
+    }
+    // Every square large enough in both images: the distance between neighbouring corners.
+    for (int cam = 0; cam < 2 && inside; ++cam) {
+      const PinholeCamera& camera = cam == 0 ? rig.left() : rig.right();
+      const Pose3 to_camera = cam == 0 ? Pose3{} : to_right;
+      auto pixel = [&](int i, int j, double& u, double& v) {
+        return camera.project(
+            to_camera.apply(pose.apply({i * spec.square_m, j * spec.square_m, 0})), u, v);
+      };
+      for (int j = 0; j < spec.inner_corners.height && inside; ++j) {
+        for (int i = 0; i < spec.inner_corners.width && inside; ++i) {
+          double u = 0, v = 0, ur = 0, vr = 0, ud = 0, vd = 0;
+          inside = pixel(i, j, u, v) && pixel(i + 1, j, ur, vr) && pixel(i, j + 1, ud, vd) &&
+                   std::hypot(ur - u, vr - v) >= spec.min_square_px &&
+                   std::hypot(ud - u, vd - v) >= spec.min_square_px;
+        }
       }
     }
     if (inside) poses.push_back(pose);

@@ -20,8 +20,11 @@ namespace pmesh::sim {
 
 struct ChessboardSpec {
   cv::Size inner_corners{9, 6};  // as stereo-calibrate's --board-width/--board-height
-  double square_m = 0.025;       // as stereo-calibrate's --square-size default
-  double border_squares = 1.0;   // white border around the squares
+  // Large enough that every square images over 24 px: stereo-calibrate's corner refinement
+  // (cornerSubPix, 23 x 23 px window) is biased by neighbouring corners on smaller squares.
+  double square_m = 0.05;       // stereo-calibrate --square-size 0.05
+  double border_squares = 0.5;  // white border around the squares
+  double min_square_px = 24;    // chessboard_poses() keeps poses whose squares image larger
 };
 
 class ChessboardRenderer {
@@ -43,9 +46,10 @@ class ChessboardRenderer {
   int supersample_;
 };
 
-// `count` board poses in the rig's left camera frame, varied in distance (0.45 to 0.95 m), tilt
-// (up to 40 degrees about each in-plane axis, 20 about the view axis) and place in the image,
-// each with the whole board inside both images. The same seed gives the same poses.
+// `count` board poses in the rig's left camera frame, varied in distance (0.6 to 1.3 m), tilt
+// (up to 35 degrees about each in-plane axis, 20 about the view axis) and place in the image,
+// each with the whole board inside both images and every square at least min_square_px wide in
+// both. The same seed gives the same poses.
 std::vector<Pose3> chessboard_poses(const StereoRig& rig, const ChessboardRenderer& board,
                                     int count, uint64_t seed);
 

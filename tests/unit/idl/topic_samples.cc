@@ -204,6 +204,8 @@ OwnedSample<pmesh_SimTruth> make_sample(const std::string& robot, uint32_t salt)
     s->contacts._buffer[i].y_m = v.f();
     set_text(s->contacts._buffer[i].obstacle, v.s("box"));
   }
+  s->front_obstacle = true;
+  s->front_distance_m = v.f();
   return s;
 }
 
@@ -373,6 +375,8 @@ void expect_equal(const pmesh_SimTruth& a, const pmesh_SimTruth& b, const std::s
     EXPECT_EQ(text_of(a.contacts._buffer[i].obstacle), text_of(b.contacts._buffer[i].obstacle))
         << at;
   }
+  EQ(front_obstacle);
+  EQ(front_distance_m);
 }
 
 void expect_equal(const pmesh_ServiceStatus& a, const pmesh_ServiceStatus& b,

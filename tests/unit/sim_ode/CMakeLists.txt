@@ -7,3 +7,9 @@ pmesh_add_unit_test(sim_ode_simulation_test
 pmesh_add_unit_test(sim_ode_runner_test
   SOURCES sim_runner_test.cc
   LIBS pmesh_sim_runner)
+pmesh_add_unit_test(sim_ode_camera_test
+  SOURCES camera_render_test.cc
+  LIBS pmesh_sim_camera pmesh_sim_core pmesh_stereo)
+pmesh_add_unit_test(sim_ode_camera_calibration_test
+  SOURCES camera_calibration_test.cc
+  LIBS pmesh_sim_camera pmesh_sim_core pmesh_stereo)
