@@ -9,6 +9,7 @@ add_library(pmesh_sim_core
   ode_library.cc
   odometry.cc
   pioneer3at.cc
+  position_controller.cc
   simulation.cc
   sonar_ring.cc
   trajectory_plotter.cc

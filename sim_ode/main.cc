@@ -11,6 +11,7 @@
 
 #include "idl/service/service_context.h"
 #include "sim_ode/arcos_server/arcos_server.h"
+#include "sim_ode/arcos_server/arcos_summary.h"
 #include "sim_ode/sim_runner.h"
 #include "sim_ode/sim_truth_publisher.h"
 #include "sim_ode/simulation.h"
@@ -111,6 +112,7 @@ int main(int argc, char** argv) {
     server_config.port = port;
     server_config.pty_link = pty;
     server_config.robot_name = ctx.robot();
+    server_config.log = [](const std::string& line) { spdlog::warn("{}", line); };
     pmesh::sim::ArcosServer server(server_config, sim);
     pmesh::sim::SimTruthPublisher truth(ctx.participant());
 
@@ -134,6 +136,7 @@ int main(int argc, char** argv) {
                    [&](const pmesh::sim::Simulation& s) { truth.publish(s); });
     server.poll(sim.sim_time());  // let the stop reach a client's last SIP
     spdlog::info("{}", summary.line());
+    spdlog::info("{}", pmesh::sim::arcos_summary(server.stats()));
     if (!png.empty()) {
       pmesh::sim::write_trajectory_png(png, spec, sim.trajectory().samples(),
                                        sim.truth().collisions());

@@ -4,9 +4,17 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace pmesh::sim {
+
+// The motion limits in force and their ceilings, robot units, for the configuration packet.
+struct MotionSettings {
+  double trans_vel_max = 0, trans_accel = 0, trans_decel = 0;  // mm/s, mm/s^2 (SETV, SETA)
+  double rot_vel_max = 0, rot_accel = 0, rot_decel = 0;        // deg/s, deg/s^2 (SETRV, SETRA)
+  double trans_vel_top = 0, rot_vel_top = 0;                   // what SETV/SETRV are capped at
+};
 
 // Everything one SIP reports, in robot units (mm, mm/s, radians for heading), computed from the
 // simulated wheels (odometry drifts like a real robot's) and the sonar model.
@@ -22,7 +30,12 @@ struct RobotTelemetry {
   bool right_stalled = false;
   bool motors_enabled = false;
   bool sonar_enabled = false;
-  bool moving = false;  // any wheel turning
+  bool moving = false;                     // any wheel turning
+  std::optional<double> heading_goal_rad;  // a HEAD/DHEAD goal being held (the SIP's control)
+  // Bump rings: bit i set when segment i (0..4, from the robot's left to its right) touched an
+  // obstacle since the previous take_telemetry().
+  uint8_t front_bumpers = 0;
+  uint8_t rear_bumpers = 0;
   struct SonarFire {
     uint8_t index;
     double range_mm;  // the maximum range when nothing echoed
@@ -44,7 +57,14 @@ class RobotPort {
   virtual void set_max_velocity(double mm_s) = 0;              // SETV
   virtual void set_max_rotational_velocity(double deg_s) = 0;  // SETRV
   virtual void set_rotational_accel(double deg_s2) = 0;        // SETRA
-  virtual void stop() = 0;  // STOP, CLOSE and the watchdog: decelerate to a halt
+  // Position commands; a velocity command of the same axis (VEL for MOVE, RVEL for HEAD/DHEAD,
+  // VEL2 and STOP for both) cancels them, and they cancel it: the latest command wins.
+  virtual void set_heading(double deg) = 0;   // HEAD: absolute, odometry frame, CCW positive
+  virtual void turn_by(double deg) = 0;       // DHEAD: from the current heading
+  virtual void move_distance(double mm) = 0;  // MOVE: translate this far, then stop
+  virtual void stop() = 0;                    // STOP, CLOSE and the watchdog: decelerate to a halt
+
+  virtual MotionSettings motion_settings() const = 0;  // for the CONFIG reply
 
   // The state for the next SIP; drains the list of sonars fired.
   virtual RobotTelemetry take_telemetry() = 0;

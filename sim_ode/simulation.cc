@@ -37,7 +37,13 @@ Simulation::Simulation(const WorldSpec& spec, SimConfig config)
 
 void Simulation::step() {
   const double dt = std::chrono::duration<double>(config_.step).count();
-  if (motors_enabled_) targets_ = controller_.tick(dt);
+  if (motors_enabled_) {
+    // HEAD/DHEAD/MOVE steer through the velocity set points, from the odometry the SIPs report.
+    const PositionSetPoints p = position_.update(odometry_pose(), controller_.limits());
+    if (p.vel_mm_s) controller_.set_velocity(*p.vel_mm_s);
+    if (p.rot_deg_s) controller_.set_rotational_velocity(*p.rot_deg_s);
+    targets_ = controller_.tick(dt);
+  }
   // Park a robot that stands still with nothing to do (see Pioneer3at::set_parked); wake it the
   // moment a wheel has a target again.
   const bool no_targets = targets_.left_mm_s == 0 && targets_.right_mm_s == 0;
@@ -111,6 +117,7 @@ void Simulation::StallDetector::update(double target, double measured, double no
 
 void Simulation::enable_motors(bool on) {
   if (!on) {
+    position_.cancel();
     controller_.halt();
     targets_ = {};
   } else if (!motors_enabled_) {
@@ -123,16 +130,42 @@ void Simulation::enable_sonar(bool on) {
   sonar_.set_enabled(on);
 }
 void Simulation::reset_odometry() {
+  // A MOVE measures from where it began, in the old frame: it ends here, stopping. A heading goal
+  // is a number in the odometry frame and stays one.
+  if (position_.moving()) {
+    position_.cancel_translation();
+    controller_.set_velocity(0);
+  }
   odometry_.reset();
 }
 void Simulation::set_velocity(double mm_s) {
+  position_.cancel_translation();
   controller_.set_velocity(mm_s);
 }
 void Simulation::set_rotational_velocity(double deg_s) {
+  position_.cancel_rotation();
   controller_.set_rotational_velocity(deg_s);
 }
 void Simulation::set_wheel_velocities(double l, double r) {
+  position_.cancel();
   controller_.set_wheel_velocities(l, r);
+}
+void Simulation::set_heading(double deg) {
+  position_.head(deg);
+}
+void Simulation::turn_by(double deg) {
+  position_.turn_by(deg, odometry_pose());
+}
+void Simulation::move_distance(double mm) {
+  position_.move(mm, odometry_pose());
+}
+OdometryPose Simulation::odometry_pose() const {
+  return {odometry_.x_mm(), odometry_.y_mm(), odometry_.theta_rad()};
+}
+MotionSettings Simulation::motion_settings() const {
+  const MotionLimits& l = controller_.limits();
+  return {l.trans_vel_max, l.trans_accel, l.trans_decel,   l.rot_vel_max,
+          l.rot_accel,     l.rot_decel,   l.trans_vel_top, l.rot_vel_top};
 }
 void Simulation::set_translational_accel(double mm_s2) {
   controller_.set_translational_accel(mm_s2);
@@ -147,6 +180,7 @@ void Simulation::set_rotational_accel(double deg_s2) {
   controller_.set_rotational_accel(deg_s2);
 }
 void Simulation::stop() {
+  position_.cancel();
   controller_.stop();
 }
 
@@ -165,6 +199,7 @@ RobotTelemetry Simulation::take_telemetry() {
   t.motors_enabled = motors_enabled_;
   t.sonar_enabled = sonar_.enabled();
   t.moving = std::abs(left_measured_) > 5 || std::abs(right_measured_) > 5;
+  t.heading_goal_rad = position_.heading_goal_rad();
   for (const SonarReading& r : sonar_.take_readings()) {
     t.sonars_fired.push_back({static_cast<uint8_t>(r.index), r.range_m * 1000});
   }

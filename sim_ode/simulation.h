@@ -9,9 +9,10 @@
 #include <cstdint>
 #include <optional>
 
-#include "sim_ode/robot_port.h"
 #include "sim_ode/odometry.h"
 #include "sim_ode/pioneer3at.h"
+#include "sim_ode/position_controller.h"
+#include "sim_ode/robot_port.h"
 #include "sim_ode/sonar_ring.h"
 #include "sim_ode/trajectory_recorder.h"
 #include "sim_ode/truth_monitor.h"
@@ -84,8 +85,15 @@ class Simulation : public RobotPort {
   void set_max_velocity(double mm_s) override;
   void set_max_rotational_velocity(double deg_s) override;
   void set_rotational_accel(double deg_s2) override;
+  void set_heading(double deg) override;
+  void turn_by(double deg) override;
+  void move_distance(double mm) override;
   void stop() override;
+  MotionSettings motion_settings() const override;
   RobotTelemetry take_telemetry() override;
+
+  const PositionController& position_controller() const { return position_; }
+  OdometryPose odometry_pose() const;
 
  private:
   struct StallDetector {
@@ -99,6 +107,7 @@ class Simulation : public RobotPort {
   World world_;
   Pioneer3at robot_;
   VelocityController controller_;
+  PositionController position_;
   Odometry odometry_;        // the robot's own, reset by SETO
   Odometry odometry_world_;  // never reset, from the start pose: for the picture
   SonarRing sonar_;

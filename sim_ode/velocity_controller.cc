@@ -53,9 +53,9 @@ void VelocityController::set_max_rotational_velocity(double deg_s) {
 }
 
 void VelocityController::set_rotational_accel(double deg_s2) {
-  if (deg_s2 == 0) return;
-  limits_.rot_accel = std::abs(deg_s2);
-  limits_.rot_decel = std::abs(deg_s2);
+  // As SETA: ARIA sends the acceleration positive and the deceleration negative.
+  if (deg_s2 > 0) limits_.rot_accel = deg_s2;
+  if (deg_s2 < 0) limits_.rot_decel = -deg_s2;
 }
 
 void VelocityController::stop() {

@@ -36,7 +36,7 @@ class VelocityController {
   void set_translational_accel(double mm_s2);  // > 0 acceleration, < 0 deceleration
   void set_max_velocity(double mm_s);
   void set_max_rotational_velocity(double deg_s);
-  void set_rotational_accel(double deg_s2);  // acceleration and deceleration
+  void set_rotational_accel(double deg_s2);  // > 0 acceleration, < 0 deceleration
   void stop();                               // set points to zero; ramps down
   void halt();                               // everything to zero at once (motors disabled)
 

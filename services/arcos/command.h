@@ -13,7 +13,8 @@
 
 namespace pmesh::arcos {
 
-// Command numbers used by the mesh, and those ARIA-based clients send besides (services/arcos/README.md).
+// Command numbers used by the mesh, and those ARIA-based clients send besides
+// (services/arcos/README.md).
 enum class Cmd : uint8_t {
   Pulse = 0,
   Open = 1,
@@ -23,6 +24,7 @@ enum class Cmd : uint8_t {
   SetV = 6,
   SetO = 7,
   Move = 8,
+  Rotate = 9,  // the same as RVEL
   SetRv = 10,
   Vel = 11,
   Head = 12,
@@ -71,6 +73,10 @@ inline std::vector<uint8_t> command_payload(Cmd c, std::string_view t) {
 // Decodes a command payload; nullopt when it is malformed (empty, unknown argument type, argument
 // cut short). Trailing bytes after a complete argument are ignored.
 std::optional<Command> parse_command(std::span<const uint8_t> payload);
+
+// The command's name as the Pioneer's manuals and ARIA spell it ("HEAD", "SONAR_CYCLE"), or
+// "#N" for a number with no known name; for logs.
+std::string command_name(uint8_t number);
 
 // VEL2's integer argument, built as ARIA's com2Bytes does: the left byte high, the right byte
 // low, the 16 bits read as a signed short (so a negative left wheel gives a negative argument,

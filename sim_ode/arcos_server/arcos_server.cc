@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "services/arcos/command.h"
+#include "services/arcos/config_packet.h"
 #include "services/arcos/packet.h"
 #include "services/arcos/packet_parser.h"
+#include "sim_ode/arcos_server/internal/config_builder.h"
 #include "sim_ode/arcos_server/internal/posix_io.h"
 #include "sim_ode/arcos_server/internal/sip_builder.h"
 
@@ -236,7 +238,22 @@ class ArcosServer::Impl {
         if (auto v = int_arg(cmd)) robot_.set_velocity(*v);
         return;
       case Cmd::RVel:
+      case Cmd::Rotate:
         if (auto v = int_arg(cmd)) robot_.set_rotational_velocity(*v);
+        return;
+      case Cmd::Head:
+        if (auto v = int_arg(cmd)) robot_.set_heading(*v);
+        return;
+      case Cmd::DHead:
+        if (auto v = int_arg(cmd)) robot_.turn_by(*v);
+        return;
+      case Cmd::Move:
+        if (auto v = int_arg(cmd)) robot_.move_distance(*v);
+        return;
+      case Cmd::Config:  // ARIA sends an integer argument that means nothing
+        send(link, arcos::encode_config_packet(
+                       internal::build_config(config_, robot_.motion_settings())));
+        ++stats_.config_packets;
         return;
       case Cmd::Vel2:
         if (auto v = int_arg(cmd)) {
@@ -258,8 +275,18 @@ class ArcosServer::Impl {
         if (auto v = int_arg(cmd)) robot_.set_rotational_accel(*v);
         return;
       default:
-        ++stats_.unknown_commands;  // MOVE, HEAD, CONFIG, IOREQUEST...: accepted, ignored
+        ignore(cmd);  // IOREQUEST, ENCODER, BUMPSTALL...: accepted, ignored, logged once
         return;
+    }
+  }
+
+  // A command the simulator does not implement: counted by number, named in the log once.
+  void ignore(const arcos::Command& cmd) {
+    ++stats_.unknown_commands;
+    if (++stats_.ignored[cmd.number] == 1 && config_.log) {
+      std::string line = "ARCOS command " + arcos::command_name(cmd.number) + " (" +
+                         std::to_string(cmd.number) + ") is not simulated: ignored";
+      config_.log(line);
     }
   }
 

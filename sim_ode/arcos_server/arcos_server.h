@@ -15,6 +15,8 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -30,17 +32,23 @@ struct ArcosServerConfig {
   std::string robot_name = "pioneer-sim";
   std::string robot_type = "Pioneer";
   std::string robot_subtype = "p3at";
+  std::string serial_number = "SIM";  // in the CONFIG reply; ARIA takes "SIM" for a simulator
   std::chrono::nanoseconds sip_period = std::chrono::milliseconds(100);
   std::chrono::nanoseconds watchdog = std::chrono::seconds(2);
   double dist_conv_factor = arcos::p3at::kDistConvFactor;  // SIP x/y units per mm is 1/this
   double vel2_divisor = arcos::p3at::kVel2DivisorMmS;      // mm/s per VEL2 unit
+  // Called once per command number the server does not implement, the first time it comes, with
+  // a line naming it (the program logs it); may be empty.
+  std::function<void(const std::string&)> log;
 };
 
 struct ArcosServerStats {
   uint64_t connections = 0;
-  uint64_t commands = 0;            // well-formed commands handled
-  uint64_t unknown_commands = 0;    // accepted and ignored
-  uint64_t malformed_commands = 0;  // bad argument encoding
+  uint64_t commands = 0;                // well-formed commands handled
+  uint64_t unknown_commands = 0;        // accepted and ignored
+  std::map<uint8_t, uint64_t> ignored;  // the same, by command number
+  uint64_t config_packets = 0;          // CONFIG replies sent
+  uint64_t malformed_commands = 0;      // bad argument encoding
   uint64_t garbage_bytes = 0;
   uint64_t bad_checksums = 0;
   uint64_t truncated = 0;

@@ -36,11 +36,20 @@ arcos::StandardSip build_sip(const RobotTelemetry& t, const SipUnits& units) {
   sip.left_vel = static_cast<int16_t>(clamp_round(t.left_mm_s, -32768, 32767));
   sip.right_vel = static_cast<int16_t>(clamp_round(t.right_mm_s, -32768, 32767));
   sip.battery = static_cast<uint8_t>(clamp_round(t.battery_v * 10.0, 0, 255));
+  // Bump ring segment i is bit i + 1 of its byte (bit 0 is the stall): front in the high byte.
   sip.stall_bumpers =
-      static_cast<uint16_t>((t.left_stalled ? 0x0001 : 0) | (t.right_stalled ? 0x0100 : 0));
-  sip.control = static_cast<uint16_t>(sip.heading);  // no heading goal: the control is the heading
+      static_cast<uint16_t>((t.left_stalled ? 0x0001 : 0) | (t.right_stalled ? 0x0100 : 0) |
+                            ((t.rear_bumpers & 0x7F) << 1) | ((t.front_bumpers & 0x7F) << 9));
+  // The control heading is the heading goal being held, else the heading itself.
+  sip.control = static_cast<uint16_t>(sip.heading);
+  if (t.heading_goal_rad && std::isfinite(*t.heading_goal_rad)) {
+    double goal = *t.heading_goal_rad / (2 * std::numbers::pi);
+    goal -= std::floor(goal);
+    sip.control = static_cast<uint16_t>(clamp_round(goal * 4096.0, 0, 4096) % 4096);
+  }
+  // Sonar status: bit 1 the front array, bit 2 the rear one, both fitted and fired together.
   sip.flags =
-      static_cast<uint16_t>((t.motors_enabled ? 0x0001 : 0) | (t.sonar_enabled ? 0x0002 : 0));
+      static_cast<uint16_t>((t.motors_enabled ? 0x0001 : 0) | (t.sonar_enabled ? 0x0006 : 0));
   sip.compass = static_cast<uint8_t>(clamp_round(turns * 180.0, 0, 180) % 180);  // 2-degree units
 
   // The latest range of each sonar that fired; room for them all in one packet.

@@ -203,22 +203,66 @@ TEST_F(ArcosServerTest, CommandsReachTheRobotWithTheirValues) {
   ASSERT_TRUE(until([&] { return !robot_.motors; }, {&c}));
 }
 
-TEST_F(ArcosServerTest, OtherCommandsAreAcceptedAndIgnored) {
+TEST_F(ArcosServerTest, PositionCommandsReachTheRobot) {
   start();
   TestClient c = TestClient::tcp(server_->port());
   handshake(c);
   c.send(command_payload(Cmd::Head, 90));
-  c.send(command_payload(Cmd::Config));
+  c.send(command_payload(Cmd::DHead, -45));
+  c.send(command_payload(Cmd::Move, -1200));
+  c.send(command_payload(Cmd::Rotate, 12));  // ROTATE is RVEL's twin
+  ASSERT_TRUE(until([&] { return robot_.rvel.has_value(); }, {&c}));
+  EXPECT_EQ(robot_.heading, 90);
+  EXPECT_EQ(robot_.turn, -45);
+  EXPECT_EQ(robot_.move, -1200);
+  EXPECT_EQ(robot_.rvel, 12);
+  EXPECT_EQ(server_->stats().unknown_commands, 0u);
+}
+
+TEST_F(ArcosServerTest, OtherCommandsAreAcceptedIgnoredCountedAndNamedOnce) {
+  std::vector<std::string> logged;
+  config_.log = [&](const std::string& line) { logged.push_back(line); };
+  start();
+  TestClient c = TestClient::tcp(server_->port());
+  handshake(c);
   c.send(command_payload(Cmd::IoRequest, 2));
+  c.send(command_payload(Cmd::IoRequest, 2));
+  c.send(command_payload(uint8_t{44}, 1));  // BUMPSTALL
   c.send(command_payload(uint8_t{94}, std::string_view("hello")));
   c.send(command_payload(Cmd::Vel));  // VEL without its argument: malformed
   c.send(Bytes{static_cast<uint8_t>(Cmd::Vel), 0x77, 0x01, 0x00});  // unknown argument type
   c.send(command_payload(Cmd::Vel, 123));
   ASSERT_TRUE(until([&] { return robot_.vel == 123; }, {&c}));
   EXPECT_EQ(server_->stats().unknown_commands, 4u);
+  EXPECT_EQ(server_->stats().ignored.at(40), 2u);
+  EXPECT_EQ(server_->stats().ignored.at(44), 1u);
+  EXPECT_EQ(server_->stats().ignored.at(94), 1u);
   EXPECT_EQ(server_->stats().malformed_commands, 2u);
+  ASSERT_EQ(logged.size(), 3u);  // once per command, by name
+  EXPECT_NE(logged[0].find("IOREQUEST (40)"), std::string::npos) << logged[0];
+  EXPECT_NE(logged[1].find("BUMPSTALL (44)"), std::string::npos) << logged[1];
+  EXPECT_NE(logged[2].find("#94"), std::string::npos) << logged[2];
   EXPECT_TRUE(server_->client_open());
   EXPECT_FALSE(robot_.has("rvel"));
+}
+
+TEST_F(ArcosServerTest, EveryConfigIsAnsweredWithTheCurrentLimits) {
+  start();
+  TestClient c = TestClient::tcp(server_->port());
+  handshake(c);
+  const auto is_config = [](const Bytes& p) { return !p.empty() && p[0] == 0x20; };
+  std::size_t from = c.received.size();
+  c.send(command_payload(Cmd::Config, 1));  // as ARIA sends it
+  auto first = reply(c, from, is_config);
+  ASSERT_TRUE(first);
+  robot_.settings.trans_vel_max = 450;
+  from = c.received.size();
+  c.send(command_payload(Cmd::Config));
+  auto second = reply(c, from, is_config);
+  ASSERT_TRUE(second);
+  EXPECT_NE(*first, *second);  // the new SETV value is in it
+  EXPECT_EQ(server_->stats().config_packets, 2u);
+  EXPECT_EQ(server_->stats().unknown_commands, 0u);
 }
 
 TEST_F(ArcosServerTest, NothingMovesBeforeOpen) {

@@ -52,6 +52,19 @@ class FakeRobotPort : public RobotPort {
     log("setra", a);
     rot_accel = a;
   }
+  void set_heading(double deg) override {
+    log("head", deg);
+    heading = deg;
+  }
+  void turn_by(double deg) override {
+    log("dhead", deg);
+    turn = deg;
+  }
+  void move_distance(double mm) override {
+    log("move", mm);
+    move = mm;
+  }
+  MotionSettings motion_settings() const override { return settings; }
   void stop() override {
     log("stop", 0);
     ++stops;
@@ -77,7 +90,8 @@ class FakeRobotPort : public RobotPort {
 
   bool motors = false, sonar = false;
   int odometry_resets = 0, stops = 0, telemetry_taken = 0;
-  std::optional<double> vel, rvel, left, right, max_vel, max_rvel, rot_accel;
+  std::optional<double> vel, rvel, left, right, max_vel, max_rvel, rot_accel, heading, turn, move;
+  MotionSettings settings{700, 300, 250, 100, 100, 90, 1200, 300};
   std::vector<double> trans_accel;
   RobotTelemetry telemetry;
 

@@ -21,7 +21,7 @@ TEST(SipBuilder, UnitsAndFlags) {
   t.battery_v = 12.54;                      // 125 tenths
   t.left_stalled = true;                    // bit 0
   t.motors_enabled = true;                  // flags bit 0
-  t.sonar_enabled = true;                   // flags bit 1
+  t.sonar_enabled = true;                   // flags bits 1 and 2 (front and rear arrays)
   t.moving = true;
   t.sonars_fired = {{3, 1000.4}, {4, 5000}, {3, 990}};  // sonar 3 twice: the latest counts
   const arcos::StandardSip s = build_sip(t, {0.465});
@@ -36,7 +36,7 @@ TEST(SipBuilder, UnitsAndFlags) {
   EXPECT_EQ(s.battery, 125);
   EXPECT_EQ(s.battery_x10, 125);
   EXPECT_EQ(s.stall_bumpers, 0x0001);
-  EXPECT_EQ(s.flags, 0x0003);
+  EXPECT_EQ(s.flags, 0x0007);
   EXPECT_EQ(s.rot_vel, -123);
   ASSERT_EQ(s.sonars.size(), 2u);
   EXPECT_EQ(s.sonars[0].index, 3);

@@ -1,8 +1,9 @@
 pmesh_add_unit_test(sim_ode_core_test
   SOURCES world_loader_test.cc geometry2d_test.cc velocity_controller_test.cc odometry_test.cc
+    position_controller_test.cc
   LIBS pmesh_sim_core)
 pmesh_add_unit_test(sim_ode_simulation_test
-  SOURCES simulation_test.cc
+  SOURCES simulation_test.cc position_commands_test.cc
   LIBS pmesh_sim_core)
 pmesh_add_unit_test(sim_ode_runner_test
   SOURCES sim_runner_test.cc
