@@ -8,18 +8,19 @@
 
 namespace pmesh::sim {
 
-std::array<SonarPose, 8> p3at_front_sonar_poses() {
+std::array<SonarPose, kSonarCount> p3at_sonar_poses() {
+  static_assert(kSonarCount == arcos::p3at::kSonarCount);
   constexpr double kDeg = std::numbers::pi / 180.0;
-  std::array<SonarPose, 8> poses;
+  std::array<SonarPose, kSonarCount> poses;
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const auto& m = arcos::p3at::kFrontSonars[i];
+    const arcos::p3at::SonarMount m = arcos::p3at::sonar_mount(i);
     poses[i] = {m.x_mm / 1000.0, m.y_mm / 1000.0, m.heading_deg * kDeg};
   }
   return poses;
 }
 
 SonarRing::SonarRing(SonarConfig config)
-    : config_(config), poses_(p3at_front_sonar_poses()), rng_(config.seed) {
+    : config_(config), poses_(p3at_sonar_poses()), rng_(config.seed) {
   config_.rays_per_cone = std::max(1, config_.rays_per_cone);
 }
 
@@ -46,18 +47,21 @@ void SonarRing::update(World& world, const Pose2D& robot, double sim_time_s) {
     return;
   }
   while (next_fire_s_ <= sim_time_s) {
-    double range = measure(world, robot, next_);
-    if (range < config_.max_range_m && config_.noise_stddev_m > 0)
-      range += config_.noise_stddev_m * noise_(rng_);
-    // Closer than the minimum the transducer still rings from its own ping and reports about the
-    // minimum; a noisy reading is kept within the sensor's span.
-    range = std::clamp(range, config_.min_range_m, config_.max_range_m);
-    SonarReading reading{next_, range, next_fire_s_};
-    pending_.push_back(reading);
+    for (const int index : {next_, next_ + kSonarsPerRing}) {
+      double range = measure(world, robot, index);
+      if (range < config_.max_range_m && config_.noise_stddev_m > 0)
+        range += config_.noise_stddev_m * noise_(rng_);
+      // Closer than the minimum the transducer still rings from its own ping and reports about
+      // the minimum; a noisy reading is kept within the sensor's span.
+      range = std::clamp(range, config_.min_range_m, config_.max_range_m);
+      SonarReading reading{index, range, next_fire_s_};
+      pending_.push_back(reading);
+      latest_[index] = reading;
+    }
     // Nobody taking (no client): keep the newest ring's worth, not an ever-growing list.
-    if (pending_.size() > 16) pending_.erase(pending_.begin());
-    latest_[next_] = reading;
-    next_ = (next_ + 1) % 8;
+    while (pending_.size() > 2 * kSonarCount)
+      pending_.erase(pending_.begin());
+    next_ = (next_ + 1) % kSonarsPerRing;
     next_fire_s_ += config_.fire_interval_s;
   }
 }

@@ -4,7 +4,7 @@
 
 namespace pmesh::dashboard {
 namespace {
-constexpr int kCellWidth = 9;  // "7 0.42   "
+constexpr int kCellWidth = 10;  // "15 0.42   "
 }
 
 std::string SonarNumbers::title() const {
@@ -31,7 +31,7 @@ void SonarNumbers::draw(Canvas& canvas, const RobotView& view) const {
     const int col = (i % per_row) * kCellWidth;
     const Attr attr = beam.echo ? internal::distance_attr(beam.range_m, s.fresh.stale) : Attr::Dim;
     canvas.put(row, col, internal::format("%d", beam.index), Attr::Dim);
-    canvas.put(row, col + 2, internal::range_text(beam), attr);
+    canvas.put(row, col + (beam.index >= 10 ? 3 : 2), internal::range_text(beam), attr);
     ++i;
   }
   if (s.beams.empty()) canvas.put(1, 0, "scan has no readings", Attr::Dim);

@@ -1,5 +1,6 @@
-// SonarRing: a picture of the front sonar ring: the robot's outline with its eight beams fanned
-// out around it (front up), each ray marked where its echo is and labelled with the range. Nearer
+// SonarRing: a picture of the sonar ring: the robot's outline with the front ring's eight beams
+// fanned out above it (front up) and, when the scan has them and there is room, the rear ring's
+// eight below it, each ray marked where its echo is and labelled with the range. Nearer
 // is more alarming (the colour of the ray and label); a stale scan is drawn dim and tagged STALE.
 #pragma once
 

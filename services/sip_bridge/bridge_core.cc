@@ -37,7 +37,7 @@ BridgeCore::BridgeCore(ByteLink& link, BridgeConfig config, BridgeSink& sink, Lo
       gate_(config.commands, config.robot),
       odometry_(config.robot),
       sonar_(config.robot),
-      readings_(8) {
+      readings_(config.robot.sonars.size()) {
   state_.link = pmesh_LINK_CONNECTING;
 }
 

@@ -33,13 +33,14 @@ struct RobotParameters {
   double sonar_min_range_m = 0.15;
   double sonar_max_range_m = 5.0;
   double sonar_beam_width_rad = 0.5236;  // about 30 degrees
-  std::array<SonarPose, 8> sonars = default_p3at_sonars();
+  // The whole ring by number: the front ring 0-7, the rear ring 8-15.
+  std::array<SonarPose, arcos::p3at::kSonarCount> sonars = default_p3at_sonars();
 
-  static constexpr std::array<SonarPose, 8> default_p3at_sonars() {
+  static constexpr std::array<SonarPose, arcos::p3at::kSonarCount> default_p3at_sonars() {
     constexpr double kDeg = 3.14159265358979323846 / 180.0;
-    std::array<SonarPose, 8> poses{};
+    std::array<SonarPose, arcos::p3at::kSonarCount> poses{};
     for (std::size_t i = 0; i < poses.size(); ++i) {
-      const auto& m = arcos::p3at::kFrontSonars[i];
+      const arcos::p3at::SonarMount m = arcos::p3at::sonar_mount(i);
       poses[i] = {m.x_mm / 1000.0, m.y_mm / 1000.0, m.heading_deg * kDeg};
     }
     return poses;

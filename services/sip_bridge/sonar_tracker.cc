@@ -19,8 +19,8 @@ void SonarTracker::update(std::span<const arcos::SonarRange> fired, Clock::time_
   }
 }
 
-std::array<SonarSample, 8> SonarTracker::scan(Clock::time_point now) const {
-  std::array<SonarSample, 8> out{};
+std::array<SonarSample, arcos::p3at::kSonarCount> SonarTracker::scan(Clock::time_point now) const {
+  std::array<SonarSample, arcos::p3at::kSonarCount> out{};
   const double max_mm = params_.sonar_max_range_m * 1000.0;
   for (std::size_t i = 0; i < out.size(); ++i) {
     SonarSample& s = out[i];

@@ -1,4 +1,5 @@
-// SonarTracker: the latest range of each sonar with the time it was measured. A SIP carries only
+// SonarTracker: the latest range of each of the 16 sonars (front ring 0-7, rear ring 8-15) with
+// the time it was measured. A SIP carries only
 // the sonars that fired since the previous SIP, so the bridge keeps the rest from earlier SIPs
 // and publishes the whole ring every time, each reading with its age.
 //
@@ -41,7 +42,7 @@ class SonarTracker {
   void update(std::span<const arcos::SonarRange> fired, Clock::time_point now);
 
   // The whole ring as of `now`, ordered by index.
-  std::array<SonarSample, 8> scan(Clock::time_point now) const;
+  std::array<SonarSample, arcos::p3at::kSonarCount> scan(Clock::time_point now) const;
 
   uint64_t unknown_indices() const { return unknown_indices_; }
 
@@ -51,7 +52,7 @@ class SonarTracker {
     Clock::time_point at{};
   };
   RobotParameters params_;
-  std::array<Latest, 8> latest_{};
+  std::array<Latest, arcos::p3at::kSonarCount> latest_{};
   uint64_t unknown_indices_ = 0;
 };
 

@@ -70,6 +70,32 @@ TEST(SonarRing, ShowsEveryRangeAroundTheRobotWithNearerMoreAlarming) {
   EXPECT_FALSE(screen.contains("STALE"));
 }
 
+TEST(SonarRing, DrawsTheRearRingBelowTheRobotWhenThereIsRoom) {
+  MeshModel model;
+  constexpr std::array<float, 8> kRear{1.11f, 1.22f, 1.33f, 0.19f, 1.55f, 1.66f, 1.77f, 1.88f};
+  testing::SonarSample scan("ring", kRanges, kRear, 1, kT0);
+  model.on_sample(scan.scan, kT0);
+  const RobotView view = model.view("ring", kT0);
+  EXPECT_EQ(SonarRing().preferred_rows(view, 40), 15);
+  const TextScreen screen = draw(SonarRing(), view, 15, 40);
+  SCOPED_TRACE(screen.text());
+  const auto robot = screen.find("P3-AT");
+  ASSERT_GE(robot.first, 0);
+  for (const char* r : {"1.11", "1.22", "1.33", "0.19", "1.55", "1.66", "1.77", "1.88", "0.40"}) {
+    EXPECT_TRUE(screen.contains(r)) << r;
+  }
+  // Sonars 11 and 12 look straight back: below the robot; 8 is right of it, 15 left of it.
+  EXPECT_GT(screen.find("0.19").first, robot.first);
+  EXPECT_GT(screen.find("1.55").first, robot.first);
+  EXPECT_GT(screen.find("1.11").second, robot.second);
+  EXPECT_LT(screen.find("1.88").second, robot.second);
+  EXPECT_TRUE(screen.contains("nearest 0.19 m (beam 11)"));
+  // Without the room, the front ring as before.
+  const TextScreen small = draw(SonarRing(), view, 10, 40);
+  EXPECT_FALSE(small.contains("1.55")) << small.text();
+  EXPECT_TRUE(small.contains("0.40"));
+}
+
 TEST(SonarRing, MarksAStaleScanStaleAndDim) {
   const TextScreen screen = draw(SonarRing(), sonar_view(kT0 + 5 * kSecond / 2), 10, 40);
   EXPECT_TRUE(screen.contains("STALE 2.5s")) << screen.text();

@@ -116,10 +116,10 @@ WorldSpec walled_lane(std::optional<double> ahead) {
 
 TEST(Simulation, BoxOneMetreAheadReadsOneMetreOnTheForwardSonars) {
   Simulation sim(walled_lane(1.0));
-  sim.run_for(0.25);  // the ring fires all eight in 200 ms
+  sim.run_for(0.35);  // each ring fires its eight in 320 ms
   const RobotTelemetry t = sim.take_telemetry();
-  ASSERT_GE(t.sonars_fired.size(), 8u);
-  std::array<double, 8> range{};
+  ASSERT_GE(t.sonars_fired.size(), 16u);
+  std::array<double, 16> range{};
   for (const auto& f : t.sonars_fired)
     range[f.index] = f.range_mm / 1000;
   EXPECT_NEAR(range[3], 1.0, 0.05);
@@ -133,13 +133,38 @@ TEST(Simulation, BoxOneMetreAheadReadsOneMetreOnTheForwardSonars) {
   std::printf("\n");
 }
 
+TEST(Simulation, RearSonarsReadAWallBehindTheRobot) {
+  WorldSpec w = walled_lane(std::nullopt);
+  // A wall across the lane whose face is 1.2 m behind the rear sonars (x = -0.241 m).
+  w.boxes.push_back({"behind", -0.241 - 1.2 - 0.25, 0.0, 0.5, 1.6, 0.6, 0, false});
+  SimConfig config;
+  config.sonar.noise_stddev_m = 0;
+  Simulation sim(w, config);
+  sim.run_for(0.35);
+  std::array<double, 16> range{};
+  for (const auto& f : sim.take_telemetry().sonars_fired)
+    range[f.index] = f.range_mm / 1000;
+  std::printf("rear sonars: ");
+  for (int i = 8; i < 16; ++i)
+    std::printf("%.3f ", range[i]);
+  std::printf("\n");
+  EXPECT_NEAR(range[11], 1.2, 0.02);  // -170 and 170 degrees: the cone's axis-near ray is square
+  EXPECT_NEAR(range[12], 1.2, 0.02);
+  EXPECT_NEAR(range[8], 0.8 - 0.136, 0.03);  // the side ones see the lane's walls
+  EXPECT_NEAR(range[15], 0.8 - 0.136, 0.03);
+  // The front ring has nothing ahead: its forward pair only catches the lane's walls with the
+  // cone's outer rays, 25 degrees off the lane, at about 1.83 m.
+  EXPECT_NEAR(range[3], 0.773 / std::sin(25 * kPi / 180), 0.03);
+  EXPECT_NEAR(range[4], 0.773 / std::sin(25 * kPi / 180), 0.03);
+}
+
 TEST(Simulation, SonarNoiseHasTheConfiguredSpread) {
   SimConfig config;
   config.sonar.noise_stddev_m = 0.03;
   Simulation sim(walled_lane(1.0), config);
   std::vector<double> r;
-  for (int i = 0; i < 200; ++i) {  // sonar 3 fires once every 200 ms
-    sim.run_for(0.2);
+  for (int i = 0; i < 200; ++i) {  // sonar 3 fires once every 320 ms
+    sim.run_for(0.32);
     for (const auto& f : sim.take_telemetry().sonars_fired) {
       if (f.index == 3) r.push_back(f.range_mm / 1000);
     }
@@ -158,11 +183,10 @@ TEST(Simulation, SonarFiresInSequenceAndReportsMaxRangeWithoutEcho) {
   Simulation sim(open_floor());
   sim.run_for(0.1);
   const RobotTelemetry first = sim.take_telemetry();
-  // 25 ms per transducer: by 100 ms, the first four or five, in order.
-  ASSERT_GE(first.sonars_fired.size(), 3u);
-  ASSERT_LT(first.sonars_fired.size(), 8u);
+  // A 40 ms cycle, both rings at once: by 100 ms (fires at 0, 40, 80 ms) sonars 0, 8, 1, 9, 2, 10.
+  ASSERT_EQ(first.sonars_fired.size(), 6u);
   for (size_t i = 0; i < first.sonars_fired.size(); ++i) {
-    EXPECT_EQ(first.sonars_fired[i].index, i);
+    EXPECT_EQ(first.sonars_fired[i].index, i / 2 + (i % 2) * 8) << i;
     EXPECT_DOUBLE_EQ(first.sonars_fired[i].range_mm, 5000);
   }
   EXPECT_TRUE(sim.take_telemetry().sonars_fired.empty());  // drained

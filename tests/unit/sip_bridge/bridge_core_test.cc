@@ -86,12 +86,12 @@ TEST_F(BridgeCoreTest, SipBecomesSonarScanAndRobotStateInSiUnits) {
   sip_.stall_bumpers = 0x0100;
   sip_.flags = 0x0001 | 0x0002;
   sip_.rot_vel = 120;  // 12 deg/s
-  sip_.sonars = {{3, 1000}, {4, 1010}, {0, 5000}};
+  sip_.sonars = {{3, 1000}, {4, 1010}, {0, 5000}, {11, 800}};
   connect();
 
   ASSERT_FALSE(sink_.scans.empty());
   const auto& scan = sink_.scans.back();
-  ASSERT_EQ(scan.readings.size(), 8u);
+  ASSERT_EQ(scan.readings.size(), 16u);  // front and rear rings
   EXPECT_FLOAT_EQ(scan.header.max_range_m, 5.0f);
   EXPECT_GT(scan.header.stamp_ns, 0);
   EXPECT_EQ(scan.header.stamp_ns, sink_.states.back().stamp_ns);  // published together
@@ -104,6 +104,11 @@ TEST_F(BridgeCoreTest, SipBecomesSonarScanAndRobotStateInSiUnits) {
   EXPECT_FLOAT_EQ(scan.readings[2].x_m, 0.227f);
   EXPECT_FLOAT_EQ(scan.readings[7].y_m, -0.136f);
   EXPECT_NEAR(scan.readings[1].heading_rad, 50 * M_PI / 180, 1e-6);
+  EXPECT_TRUE(scan.readings[11].echo);
+  EXPECT_FLOAT_EQ(scan.readings[11].range_m, 0.8f);
+  EXPECT_FLOAT_EQ(scan.readings[11].x_m, -0.241f);
+  EXPECT_NEAR(scan.readings[11].heading_rad, -170 * M_PI / 180, 1e-6);
+  EXPECT_FALSE(scan.readings[15].echo);
 
   const pmesh_RobotState& st = sink_.states.back();
   EXPECT_EQ(st.link, pmesh_LINK_CONNECTED);

@@ -131,7 +131,7 @@ TEST(SonarTracker, KeepsTheLatestOfEachSonarWithItsAge) {
   tracker.reset(t0);
   const arcos::SonarRange first[] = {{3, 1000}, {4, 1020}};
   tracker.update(first, t0 + milliseconds(100));
-  const arcos::SonarRange second[] = {{4, 990}, {0, 5000}, {7, 6000}, {9, 100}};
+  const arcos::SonarRange second[] = {{4, 990}, {0, 5000}, {7, 6000}, {12, 1500}, {16, 100}};
   tracker.update(second, t0 + milliseconds(200));
 
   const auto scan = tracker.scan(t0 + milliseconds(300));
@@ -156,6 +156,13 @@ TEST(SonarTracker, KeepsTheLatestOfEachSonarWithItsAge) {
   EXPECT_EQ(tracker.unknown_indices(), 1u);
   EXPECT_NEAR(scan[3].pose.heading_rad, 10 * std::numbers::pi / 180, 1e-12);
   EXPECT_DOUBLE_EQ(scan[6].pose.y_m, -0.119);
+  // The rear ring: sonar 12 looks back and to the left.
+  ASSERT_EQ(scan.size(), 16u);
+  EXPECT_TRUE(scan[12].echo);
+  EXPECT_DOUBLE_EQ(scan[12].range_m, 1.5);
+  EXPECT_DOUBLE_EQ(scan[12].pose.x_m, -0.241);
+  EXPECT_NEAR(scan[12].pose.heading_rad, 170 * std::numbers::pi / 180, 1e-12);
+  EXPECT_FALSE(scan[15].echo);
 }
 
 }  // namespace
