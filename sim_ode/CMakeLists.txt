@@ -5,6 +5,7 @@
 pmesh_add_present_subdirectories()
 
 add_library(pmesh_sim_core
+  bump_rings.cc
   geometry2d.cc
   ode_library.cc
   odometry.cc

@@ -24,6 +24,7 @@ Simulation::Simulation(const WorldSpec& spec, SimConfig config)
         s.seed = config.seed;
         return s;
       }()),
+      bumpers_(BumperGeometry{config.robot.body_length, config.robot.body_width}),
       truth_(spec, config.truth),
       trajectory_(config.trajectory_period_s),
       motors_enabled_(config.motors_enabled_at_start),
@@ -71,6 +72,7 @@ void Simulation::step() {
 
   truth_.on_contacts(now, world_.body_contacts(), world_.obstacle_names());
   const Pose2D pose = robot_.pose();
+  bumpers_.on_contacts(world_.body_contacts(), pose);
   if (steps_ % truth_every_steps_ == 0) {
     truth_.on_pose(pose);
     trajectory_.record(now, pose,
@@ -200,6 +202,9 @@ RobotTelemetry Simulation::take_telemetry() {
   t.sonar_enabled = sonar_.enabled();
   t.moving = std::abs(left_measured_) > 5 || std::abs(right_measured_) > 5;
   t.heading_goal_rad = position_.heading_goal_rad();
+  const BumperState bumped = bumpers_.take();
+  t.front_bumpers = bumped.front;
+  t.rear_bumpers = bumped.rear;
   for (const SonarReading& r : sonar_.take_readings()) {
     t.sonars_fired.push_back({static_cast<uint8_t>(r.index), r.range_m * 1000});
   }

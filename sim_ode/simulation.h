@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "sim_ode/bump_rings.h"
 #include "sim_ode/odometry.h"
 #include "sim_ode/pioneer3at.h"
 #include "sim_ode/position_controller.h"
@@ -69,6 +70,7 @@ class Simulation : public RobotPort {
   const TrajectoryRecorder& trajectory() const { return trajectory_; }
   const Odometry& odometry() const { return odometry_; }
   const SonarRing& sonar() const { return sonar_; }
+  const BumpRings& bumpers() const { return bumpers_; }
   const VelocityController& controller() const { return controller_; }
   const WorldSpec& spec() const { return world_.spec(); }
   const Pose2D& start_pose() const { return start_; }
@@ -111,6 +113,7 @@ class Simulation : public RobotPort {
   Odometry odometry_;        // the robot's own, reset by SETO
   Odometry odometry_world_;  // never reset, from the start pose: for the picture
   SonarRing sonar_;
+  BumpRings bumpers_;
   TruthMonitor truth_;
   TrajectoryRecorder trajectory_;
   bool motors_enabled_;

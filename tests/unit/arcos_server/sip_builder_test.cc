@@ -45,6 +45,22 @@ TEST(SipBuilder, UnitsAndFlags) {
   EXPECT_EQ(s.sonars[1].range, 5000);
 }
 
+TEST(SipBuilder, BumpersStallsAndTheHeadingGoal) {
+  RobotTelemetry t;
+  t.right_stalled = true;     // bit 8
+  t.front_bumpers = 0b00101;  // segments 0 and 2: bits 9 and 11
+  t.rear_bumpers = 0b10000;   // segment 4: bit 5
+  t.odom_theta_rad = 0;
+  t.heading_goal_rad = -std::numbers::pi / 2;  // held goal: the control heading, 3072
+  t.sonars_fired = {{12, 800}, {3, 900}};
+  const arcos::StandardSip s = build_sip(t, {0.465});
+  EXPECT_EQ(s.stall_bumpers, 0x0100 | 0x0200 | 0x0800 | 0x0020);
+  EXPECT_EQ(s.heading, 0);
+  EXPECT_EQ(s.control, 3072);
+  ASSERT_EQ(s.sonars.size(), 2u);  // the rear ring's numbers go through as they are
+  EXPECT_EQ(s.sonars[0].index, 12);
+}
+
 TEST(SipBuilder, PositionWrapsAtFifteenBits) {
   RobotTelemetry t;
   t.odom_x_mm = 32768 * 0.465;        // exactly 32768 counts -> 0

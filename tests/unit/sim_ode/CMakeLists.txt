@@ -3,7 +3,7 @@ pmesh_add_unit_test(sim_ode_core_test
     position_controller_test.cc
   LIBS pmesh_sim_core)
 pmesh_add_unit_test(sim_ode_simulation_test
-  SOURCES simulation_test.cc position_commands_test.cc
+  SOURCES simulation_test.cc position_commands_test.cc bump_rings_test.cc
   LIBS pmesh_sim_core)
 pmesh_add_unit_test(sim_ode_runner_test
   SOURCES sim_runner_test.cc
