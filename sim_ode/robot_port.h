@@ -63,6 +63,7 @@ class RobotPort {
   virtual void turn_by(double deg) = 0;       // DHEAD: from the current heading
   virtual void move_distance(double mm) = 0;  // MOVE: translate this far, then stop
   virtual void stop() = 0;                    // STOP, CLOSE and the watchdog: decelerate to a halt
+  virtual void emergency_stop() = 0;          // ESTOP: halt now, not subject to the deceleration
 
   virtual MotionSettings motion_settings() const = 0;  // for the CONFIG reply
 

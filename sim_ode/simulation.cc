@@ -181,6 +181,10 @@ void Simulation::set_max_rotational_velocity(double deg_s) {
 void Simulation::set_rotational_accel(double deg_s2) {
   controller_.set_rotational_accel(deg_s2);
 }
+void Simulation::emergency_stop() {
+  position_.cancel();
+  controller_.halt();  // wheel targets zero at once; the motors brake as hard as they can
+}
 void Simulation::stop() {
   position_.cancel();
   controller_.stop();

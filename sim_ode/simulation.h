@@ -91,6 +91,7 @@ class Simulation : public RobotPort {
   void turn_by(double deg) override;
   void move_distance(double mm) override;
   void stop() override;
+  void emergency_stop() override;
   MotionSettings motion_settings() const override;
   RobotTelemetry take_telemetry() override;
 

@@ -36,7 +36,8 @@ enum class Cmd : uint8_t {
   Sonar = 28,
   Stop = 29,
   Vel2 = 32,
-  IoRequest = 40
+  IoRequest = 40,
+  EStop = 55
 };
 
 inline constexpr uint8_t kArgPositive = 0x3B;

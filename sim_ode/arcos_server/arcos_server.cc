@@ -225,6 +225,9 @@ class ArcosServer::Impl {
       case Cmd::Stop:
         robot_.stop();
         return;
+      case Cmd::EStop:
+        robot_.emergency_stop();
+        return;
       case Cmd::SetO:
         robot_.reset_odometry();
         return;

@@ -58,7 +58,7 @@ TEST(BridgeWithEmulator, SonarScanAndRobotStateReachTheMesh) {
   MeshObserver mesh(participant, robot);
 
   ASSERT_TRUE(mesh.wait_until(
-      [&] { return mesh.scan_count >= 3 && mesh.readings.size() == 8 && mesh.readings[3].echo; },
+      [&] { return mesh.scan_count >= 3 && mesh.readings.size() == 16 && mesh.readings[3].echo; },
       20s))
       << logs(*bridge);
   EXPECT_NEAR(mesh.readings[3].range_m, 1.0, 1e-3);
@@ -187,7 +187,7 @@ TEST(BridgeWithEmulator, SerialLinkOverAPseudoTerminal) {
   ASSERT_TRUE(mesh.wait_until(
       [&] {
         return mesh.state.link == pmesh_LINK_CONNECTED && mesh.scan_count >= 3 &&
-               mesh.readings.size() == 8;
+               mesh.readings.size() == 16;
       },
       20s))
       << logs(*bridge);

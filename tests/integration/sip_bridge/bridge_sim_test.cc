@@ -87,7 +87,7 @@ TEST_F(BridgeWithSim, BoxOneMetreAheadReadsOneMetreOnTheFrontSonars) {
   // Wait for the whole front ring to have fired at least once since the link came up.
   ASSERT_TRUE(mesh.wait_until(
       [&] {
-        return mesh.readings.size() == 8 && mesh.scan_count >= 10 && mesh.readings[3].echo &&
+        return mesh.readings.size() == 16 && mesh.scan_count >= 10 && mesh.readings[3].echo &&
                mesh.readings[4].echo && mesh.readings[3].age_s < 1.0f &&
                mesh.readings[4].age_s < 1.0f;
       },
@@ -187,7 +187,7 @@ TEST_F(BridgeWithSim, SerialPathOverTheSimulatorsPty) {
   ASSERT_TRUE(mesh.wait_until(
       [&] {
         return mesh.state.link == pmesh_LINK_CONNECTED && mesh.scan_count >= 10 &&
-               mesh.readings.size() == 8 && mesh.readings[3].echo;
+               mesh.readings.size() == 16 && mesh.readings[3].echo;
       },
       30s))
       << logs(*bridge) << logs(*sim);

@@ -210,12 +210,14 @@ TEST_F(ArcosServerTest, PositionCommandsReachTheRobot) {
   c.send(command_payload(Cmd::Head, 90));
   c.send(command_payload(Cmd::DHead, -45));
   c.send(command_payload(Cmd::Move, -1200));
+  c.send(command_payload(Cmd::EStop));
   c.send(command_payload(Cmd::Rotate, 12));  // ROTATE is RVEL's twin
   ASSERT_TRUE(until([&] { return robot_.rvel.has_value(); }, {&c}));
   EXPECT_EQ(robot_.heading, 90);
   EXPECT_EQ(robot_.turn, -45);
   EXPECT_EQ(robot_.move, -1200);
   EXPECT_EQ(robot_.rvel, 12);
+  EXPECT_TRUE(robot_.has("estop"));
   EXPECT_EQ(server_->stats().unknown_commands, 0u);
 }
 

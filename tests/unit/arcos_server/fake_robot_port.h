@@ -65,6 +65,7 @@ class FakeRobotPort : public RobotPort {
     move = mm;
   }
   MotionSettings motion_settings() const override { return settings; }
+  void emergency_stop() override { log("estop", 0); }
   void stop() override {
     log("stop", 0);
     ++stops;
