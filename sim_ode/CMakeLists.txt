@@ -7,11 +7,13 @@
 pmesh_add_present_subdirectories()
 
 add_library(pmesh_sim_core
+  bump_rings.cc
   front_distance_truth.cc
   geometry2d.cc
   ode_library.cc
   odometry.cc
   pioneer3at.cc
+  position_controller.cc
   simulation.cc
   sonar_ring.cc
   trajectory_plotter.cc

@@ -14,6 +14,7 @@
 #include "idl/service/data_files.h"
 #include "idl/service/service_context.h"
 #include "sim_ode/arcos_server/arcos_server.h"
+#include "sim_ode/arcos_server/arcos_summary.h"
 #include "sim_ode/camera/chessboard_renderer.h"
 #include "sim_ode/camera/sim_camera.h"
 #include "sim_ode/camera/stereo_rig.h"
@@ -162,6 +163,7 @@ int main(int argc, char** argv) {
     server_config.port = port;
     server_config.pty_link = pty;
     server_config.robot_name = ctx.robot();
+    server_config.log = [](const std::string& line) { spdlog::warn("{}", line); };
     pmesh::sim::ArcosServer server(server_config, sim);
     pmesh::sim::SimTruthPublisher truth(ctx.participant());
 
@@ -208,6 +210,7 @@ int main(int argc, char** argv) {
                    [&](const pmesh::sim::Simulation& s) { truth.publish(s); });
     server.poll(sim.sim_time());  // let the stop reach a client's last SIP
     spdlog::info("{}", summary.line());
+    spdlog::info("{}", pmesh::sim::arcos_summary(server.stats()));
     if (camera) {
       spdlog::info("camera: {} frames rendered ({:.1f} ms a pair), {} dropped while rendering",
                    camera->frames_rendered(), camera->mean_render_ms(), camera->frames_dropped());

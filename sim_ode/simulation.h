@@ -9,8 +9,10 @@
 #include <cstdint>
 #include <optional>
 
+#include "sim_ode/bump_rings.h"
 #include "sim_ode/odometry.h"
 #include "sim_ode/pioneer3at.h"
+#include "sim_ode/position_controller.h"
 #include "sim_ode/robot_port.h"
 #include "sim_ode/sonar_ring.h"
 #include "sim_ode/trajectory_recorder.h"
@@ -71,6 +73,7 @@ class Simulation : public RobotPort {
   const TrajectoryRecorder& trajectory() const { return trajectory_; }
   const Odometry& odometry() const { return odometry_; }
   const SonarRing& sonar() const { return sonar_; }
+  const BumpRings& bumpers() const { return bumpers_; }
   const VelocityController& controller() const { return controller_; }
   const WorldSpec& spec() const { return world_.spec(); }
   const Pose2D& start_pose() const { return start_; }
@@ -87,8 +90,16 @@ class Simulation : public RobotPort {
   void set_max_velocity(double mm_s) override;
   void set_max_rotational_velocity(double deg_s) override;
   void set_rotational_accel(double deg_s2) override;
+  void set_heading(double deg) override;
+  void turn_by(double deg) override;
+  void move_distance(double mm) override;
   void stop() override;
+  void emergency_stop() override;
+  MotionSettings motion_settings() const override;
   RobotTelemetry take_telemetry() override;
+
+  const PositionController& position_controller() const { return position_; }
+  OdometryPose odometry_pose() const;
 
  private:
   struct StallDetector {
@@ -102,9 +113,11 @@ class Simulation : public RobotPort {
   World world_;
   Pioneer3at robot_;
   VelocityController controller_;
+  PositionController position_;
   Odometry odometry_;        // the robot's own, reset by SETO
   Odometry odometry_world_;  // never reset, from the start pose: for the picture
   SonarRing sonar_;
+  BumpRings bumpers_;
   TruthMonitor truth_;
   TrajectoryRecorder trajectory_;
   bool motors_enabled_;

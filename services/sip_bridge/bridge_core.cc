@@ -25,7 +25,7 @@ BridgeCore::BridgeCore(ByteLink& link, BridgeConfig config, BridgeSink& sink, Lo
       odometry_(config.robot),
       sonar_(config.robot) {
   state_.link = LinkStatus::Connecting;
-  scan_.readings.resize(8);
+  scan_.readings.resize(config.robot.sonars.size());
 }
 
 void BridgeCore::log(LogLevel level, const std::string& line) {

@@ -21,7 +21,7 @@ TEST(SipBuilder, UnitsAndFlags) {
   t.battery_v = 12.54;                      // 125 tenths
   t.left_stalled = true;                    // bit 0
   t.motors_enabled = true;                  // flags bit 0
-  t.sonar_enabled = true;                   // flags bit 1
+  t.sonar_enabled = true;                   // flags bits 1 and 2 (front and rear arrays)
   t.moving = true;
   t.sonars_fired = {{3, 1000.4}, {4, 5000}, {3, 990}};  // sonar 3 twice: the latest counts
   const arcos::StandardSip s = build_sip(t, {0.465});
@@ -36,13 +36,29 @@ TEST(SipBuilder, UnitsAndFlags) {
   EXPECT_EQ(s.battery, 125);
   EXPECT_EQ(s.battery_x10, 125);
   EXPECT_EQ(s.stall_bumpers, 0x0001);
-  EXPECT_EQ(s.flags, 0x0003);
+  EXPECT_EQ(s.flags, 0x0007);
   EXPECT_EQ(s.rot_vel, -123);
   ASSERT_EQ(s.sonars.size(), 2u);
   EXPECT_EQ(s.sonars[0].index, 3);
   EXPECT_EQ(s.sonars[0].range, 990);
   EXPECT_EQ(s.sonars[1].index, 4);
   EXPECT_EQ(s.sonars[1].range, 5000);
+}
+
+TEST(SipBuilder, BumpersStallsAndTheHeadingGoal) {
+  RobotTelemetry t;
+  t.right_stalled = true;     // bit 8
+  t.front_bumpers = 0b00101;  // segments 0 and 2: bits 9 and 11
+  t.rear_bumpers = 0b10000;   // segment 4: bit 5
+  t.odom_theta_rad = 0;
+  t.heading_goal_rad = -std::numbers::pi / 2;  // held goal: the control heading, 3072
+  t.sonars_fired = {{12, 800}, {3, 900}};
+  const arcos::StandardSip s = build_sip(t, {0.465});
+  EXPECT_EQ(s.stall_bumpers, 0x0100 | 0x0200 | 0x0800 | 0x0020);
+  EXPECT_EQ(s.heading, 0);
+  EXPECT_EQ(s.control, 3072);
+  ASSERT_EQ(s.sonars.size(), 2u);  // the rear ring's numbers go through as they are
+  EXPECT_EQ(s.sonars[0].index, 12);
 }
 
 TEST(SipBuilder, PositionWrapsAtFifteenBits) {
