@@ -16,11 +16,14 @@
 #include "dashboard/text_screen.h"
 #include "idl/runtime/clock.h"
 #include "idl/service/service_context.h"
+#include "idl/validation/cli_checks.h"
 
 namespace {
 
 using namespace std::chrono_literals;
 using pmesh::dashboard::Dashboard;
+using pmesh::validation::checked;
+using pmesh::validation::Range;
 
 struct Options {
   bool once = false;
@@ -110,16 +113,16 @@ int main(int argc, char** argv) {
   app.add_flag("--once", options.once,
                "Collect for --once-wait seconds, print one frame as plain text, exit");
   app.add_option("--once-wait", options.once_wait_s, "Seconds --once collects before printing")
-      ->check(CLI::Range(0.0, 60.0))
+      ->check(checked(Range::closed(0, 60, "s")))
       ->capture_default_str();
   app.add_option("--refresh", options.refresh_hz, "Frames per second on the terminal")
-      ->check(CLI::Range(0.1, 60.0))
+      ->check(checked(Range::closed(0.1, 60, "Hz")))
       ->capture_default_str();
   app.add_option("--width", options.width, "Columns of the --once frame")
-      ->check(CLI::Range(20, 1000))
+      ->check(checked(Range::closed(20, 1000)))
       ->capture_default_str();
   app.add_option("--height", options.height, "Rows of the --once frame")
-      ->check(CLI::Range(5, 1000))
+      ->check(checked(Range::closed(5, 1000)))
       ->capture_default_str();
   app.add_option("--log-file", options.log_file,
                  "Where log lines go while the terminal shows the dashboard");

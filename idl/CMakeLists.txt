@@ -5,6 +5,7 @@
 #   pmesh_runtime  the one typed C++ layer over Cyclone: Participant, Topic<T>, Writer<T>,
 #                  Reader<T>, QoS profiles, status counters
 #   pmesh_service  the service skeleton: common flags, signals, heartbeat, logging
+#   pmesh_validation  checked numbers (finite, in range) and bounded file reads, no DDS
 #   pmesh_json     every topic type to and from JSON, and the registry of topics by name
 #   pmesh-topic    the mesh's topic tool (list, echo, hz, pub)
 
@@ -33,6 +34,7 @@ add_library(pmesh_runtime
   runtime/dds_error.cc
   runtime/discovery.cc
   runtime/endpoint_status.cc
+  runtime/matched_writers.cc
   runtime/participant.cc
   runtime/qos_profile.cc)
 target_include_directories(pmesh_runtime PUBLIC ${PROJECT_SOURCE_DIR} ${PMESH_GENERATED_DIR})
@@ -44,6 +46,6 @@ add_library(pmesh_service
   service/logging.cc
   service/service_context.cc
   service/shutdown_signal.cc)
-target_link_libraries(pmesh_service PUBLIC pmesh_runtime CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(pmesh_service PUBLIC pmesh_runtime pmesh_validation CLI11::CLI11 spdlog::spdlog)
 
 pmesh_add_present_subdirectories()

@@ -11,6 +11,7 @@ add_library(pmesh_sim_core
   pioneer3at.cc
   simulation.cc
   sonar_ring.cc
+  start_pose_check.cc
   trajectory_plotter.cc
   trajectory_recorder.cc
   truth_monitor.cc
@@ -18,7 +19,7 @@ add_library(pmesh_sim_core
   world.cc
   world_loader.cc)
 target_include_directories(pmesh_sim_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE PRIVATE yaml-cpp::yaml-cpp ${OpenCV_LIBS})
+target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE pmesh_validation PRIVATE yaml-cpp::yaml-cpp ${OpenCV_LIBS})
 
 # The DDS adapter for the truth: the only part of the simulator that knows about DDS.
 add_library(pmesh_sim_truth sim_truth_publisher.cc)

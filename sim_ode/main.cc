@@ -10,14 +10,24 @@
 #include <sstream>
 
 #include "idl/service/service_context.h"
+#include "idl/validation/cli_checks.h"
 #include "sim_ode/arcos_server/arcos_server.h"
 #include "sim_ode/sim_runner.h"
 #include "sim_ode/sim_truth_publisher.h"
 #include "sim_ode/simulation.h"
+#include "sim_ode/start_pose_check.h"
 #include "sim_ode/trajectory_plotter.h"
 #include "sim_ode/world_loader.h"
 
 namespace {
+
+using pmesh::validation::checked;
+using pmesh::validation::Range;
+
+// The accepted ranges (sim_ode/README.md). A run may last up to about 30 years of simulated
+// time: far below what the nanosecond clock holds.
+constexpr Range kDuration = Range::closed(0, 1e9, "s");
+constexpr Range kSpeed = Range::closed(0.001, 1000);
 
 // A world path as given (absolute, or relative to the working directory), else relative to the
 // source tree this program was built from.
@@ -40,6 +50,9 @@ pmesh::sim::Pose2D parse_pose(const std::string& text) {
     throw std::invalid_argument(
         "--start-pose: expected x,y,theta (metres, metres, degrees), got '" + text + "'");
   }
+  pmesh::validation::check_number("--start-pose x", v[0], Range::closed(-1e4, 1e4, "m"));
+  pmesh::validation::check_number("--start-pose y", v[1], Range::closed(-1e4, 1e4, "m"));
+  pmesh::validation::check_number("--start-pose theta", v[2], Range::closed(-3600, 3600, "deg"));
   return {v[0], v[1], v[2] * std::numbers::pi / 180};
 }
 
@@ -71,11 +84,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--duration", duration,
                  "simulated seconds to run, then exit cleanly (0: until stopped)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(checked(kDuration));
   app.add_option("--seed", seed,
                  "seed for sonar noise and the solver: same seed and commands, same run")
+      ->check(checked(Range::closed(0, 18446744073709551615.0)))
       ->capture_default_str();
-  app.add_option("--port", port, "ARCOS TCP port (0 picks a free one)")->capture_default_str();
+  app.add_option("--port", port, "ARCOS TCP port (0 picks a free one)")
+      ->check(checked(Range::closed(0, 65535)))
+      ->capture_default_str();
   app.add_option("--bind", bind, "ARCOS listen address")->capture_default_str();
   app.add_option("--pty", pty, "also serve ARCOS on a pseudo-terminal, symlinked at this path");
   app.add_option("--start-pose", start_pose,
@@ -83,7 +99,7 @@ int main(int argc, char** argv) {
   app.add_option("--trajectory-png", png, "write a top-down picture of the run here at exit");
   app.add_option("--sonar-noise", sonar_noise, "sonar noise standard deviation, metres")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(checked(Range::closed(0, 1, "m")));
   app.add_flag("--headless", headless,
                "accepted for compatibility: there is no GUI, the simulator is always headless");
   CLI11_PARSE(app, argc, argv);
@@ -92,6 +108,7 @@ int main(int argc, char** argv) {
   pmesh::sim::SimConfig sim_config;
   try {
     run_options.speed = pmesh::sim::SimPacer::parse_speed(speed);
+    if (run_options.speed) pmesh::validation::check_number("--speed", *run_options.speed, kSpeed);
     if (!start_pose.empty()) sim_config.start_pose = parse_pose(start_pose);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pioneer-sim: %s\n", e.what());
@@ -104,6 +121,10 @@ int main(int argc, char** argv) {
   return pmesh::run_service("pioneer-sim", common, [&](pmesh::ServiceContext& ctx) {
     const std::string world_path = resolve_world(world);
     const pmesh::sim::WorldSpec spec = pmesh::sim::load_world_file(world_path);
+    if (sim_config.start_pose) {
+      const std::string problem = pmesh::sim::start_pose_problem(spec, *sim_config.start_pose);
+      if (!problem.empty()) throw std::invalid_argument("--start-pose: " + problem);
+    }
     pmesh::sim::Simulation sim(spec, sim_config);
 
     pmesh::sim::ArcosServerConfig server_config;

@@ -9,10 +9,24 @@
 #include <set>
 #include <sstream>
 
+#include "idl/validation/bounded_file.h"
+#include "idl/validation/checked_number.h"
+#include "sim_ode/start_pose_check.h"
+
 namespace pmesh::sim {
 namespace {
 
+using validation::Range;
+
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// What each kind of number may be (the ranges in sim_ode/README.md). A world is an indoor
+// scene: ten kilometres either way and a kilometre of obstacle are already far beyond it.
+constexpr Range kCoordinate = Range::closed(-1e4, 1e4, "m");
+constexpr Range kSize = Range::above(0, 1e3, "m");
+constexpr Range kAngle = Range::closed(-3600, 3600, "degrees");
+constexpr Range kGravity = Range::closed(-100, 100, "m/s^2");
+constexpr Range kFriction = Range::above(0, 100);
 
 int line_of(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();
@@ -54,19 +68,14 @@ class Reader {
 
   bool has(const char* key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
 
-  double number(const char* key, std::optional<double> fallback = std::nullopt) const {
+  double number(const char* key, const Range& range,
+                std::optional<double> fallback = std::nullopt) const {
     const YAML::Node n = node_[key];
     if (!n.IsDefined() || n.IsNull()) {
       if (fallback) return *fallback;
       fail(node_, key, "missing required field");
     }
-    return as_number(n, key);
-  }
-
-  double positive(const char* key, std::optional<double> fallback = std::nullopt) const {
-    const double v = number(key, fallback);
-    if (!(v > 0)) fail(node_[key], key, "must be greater than 0");
-    return v;
+    return as_number(n, key, range);
   }
 
   std::string text(const char* key, const std::string& fallback) const {
@@ -76,7 +85,8 @@ class Reader {
     return n.as<std::string>();
   }
 
-  std::vector<double> numbers(const char* key, size_t count, const std::string& shape) const {
+  std::vector<double> numbers(const char* key, size_t count, const std::string& shape,
+                              const Range& range) const {
     const YAML::Node n = node_[key];
     if (!n.IsDefined() || n.IsNull()) fail(node_, key, "missing required field " + shape);
     if (!n.IsSequence() || n.size() != count) {
@@ -84,7 +94,7 @@ class Reader {
     }
     std::vector<double> out;
     for (size_t i = 0; i < count; ++i)
-      out.push_back(as_number(n[i], std::string(key) + "[" + std::to_string(i) + "]"));
+      out.push_back(as_number(n[i], std::string(key) + "[" + std::to_string(i) + "]", range));
     return out;
   }
 
@@ -99,12 +109,16 @@ class Reader {
     return field_.empty() ? sub : field_ + "." + sub;
   }
 
-  double as_number(const YAML::Node& n, const std::string& sub) const {
+  double as_number(const YAML::Node& n, const std::string& sub, const Range& range) const {
     if (!n.IsScalar()) fail(n, sub, "expected a number");
     double v = 0;
     if (!YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
-      fail(n, sub, "expected a number, got '" + n.Scalar() + "'");
+      fail(n, sub,
+           "expected a finite number within " + range.describe() + ", got '" +
+               n.Scalar().substr(0, 40) + "'");
     }
+    const std::string why = validation::range_error(v, range);
+    if (!why.empty()) fail(n, sub, why);
     return v;
   }
 
@@ -141,28 +155,28 @@ WorldSpec parse_root(const YAML::Node& doc, const std::string& file) {
   spec.source = file;
   spec.name = root.text("name", "world");
   if (root.has("gravity")) {
-    const auto g = root.numbers("gravity", 3, "[x, y, z] in m/s^2");
+    const auto g = root.numbers("gravity", 3, "[x, y, z] in m/s^2", kGravity);
     for (int i = 0; i < 3; ++i)
       spec.gravity[i] = g[i];
   }
   if (root.has("floor")) {
     Reader floor = root.child("floor");
     floor.only_keys({"friction"});
-    spec.floor_friction = floor.positive("friction", 1.0);
+    spec.floor_friction = floor.number("friction", kFriction, 1.0);
   }
   if (root.has("start")) {
     Reader start = root.child("start");
     start.only_keys({"x", "y", "theta_deg"});
-    spec.start.x = start.number("x");
-    spec.start.y = start.number("y");
-    spec.start.theta = start.number("theta_deg", 0.0) * kDegToRad;
+    spec.start.x = start.number("x", kCoordinate);
+    spec.start.y = start.number("y", kCoordinate);
+    spec.start.theta = start.number("theta_deg", kAngle, 0.0) * kDegToRad;
   }
 
   std::set<std::string> names;
   each_item(root, "walls", [&](const Reader& item, size_t i) {
     item.only_keys({"name", "from", "to", "thickness", "height"});
-    const auto a = item.numbers("from", 2, "[x, y] in metres");
-    const auto b = item.numbers("to", 2, "[x, y] in metres");
+    const auto a = item.numbers("from", 2, "[x, y] in metres", kCoordinate);
+    const auto b = item.numbers("to", 2, "[x, y] in metres", kCoordinate);
     const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
     if (length <= 0)
       item.fail(item.node()["to"], "to", "a wall needs 'from' and 'to' at different points");
@@ -172,19 +186,16 @@ WorldSpec parse_root(const YAML::Node& doc, const std::string& file) {
     box.x = (a[0] + b[0]) / 2;
     box.y = (a[1] + b[1]) / 2;
     box.size_x = length;
-    box.size_y = item.positive("thickness", 0.1);
-    box.height = item.positive("height", 0.6);
+    box.size_y = item.number("thickness", kSize, 0.1);
+    box.height = item.number("height", kSize, 0.6);
     box.yaw = std::atan2(b[1] - a[1], b[0] - a[0]);
     check_unique_name(item, box.name, names);
     spec.boxes.push_back(box);
   });
   each_item(root, "boxes", [&](const Reader& item, size_t i) {
     item.only_keys({"name", "center", "size", "yaw_deg"});
-    const auto c = item.numbers("center", 2, "[x, y] in metres");
-    const auto s = item.numbers("size", 3, "[x, y, height] in metres");
-    for (int k = 0; k < 3; ++k) {
-      if (!(s[k] > 0)) item.fail(item.node()["size"], "size", "every size must be greater than 0");
-    }
+    const auto c = item.numbers("center", 2, "[x, y] in metres", kCoordinate);
+    const auto s = item.numbers("size", 3, "[x, y, height] in metres", kSize);
     BoxSpec box;
     box.name = item.text("name", "box" + std::to_string(i));
     box.x = c[0];
@@ -192,22 +203,27 @@ WorldSpec parse_root(const YAML::Node& doc, const std::string& file) {
     box.size_x = s[0];
     box.size_y = s[1];
     box.height = s[2];
-    box.yaw = item.number("yaw_deg", 0.0) * kDegToRad;
+    box.yaw = item.number("yaw_deg", kAngle, 0.0) * kDegToRad;
     check_unique_name(item, box.name, names);
     spec.boxes.push_back(box);
   });
   each_item(root, "cylinders", [&](const Reader& item, size_t i) {
     item.only_keys({"name", "center", "radius", "height"});
-    const auto c = item.numbers("center", 2, "[x, y] in metres");
+    const auto c = item.numbers("center", 2, "[x, y] in metres", kCoordinate);
     CylinderSpec cyl;
     cyl.name = item.text("name", "cylinder" + std::to_string(i));
     cyl.x = c[0];
     cyl.y = c[1];
-    cyl.radius = item.positive("radius");
-    cyl.height = item.positive("height", 0.6);
+    cyl.radius = item.number("radius", kSize);
+    cyl.height = item.number("height", kSize, 0.6);
     check_unique_name(item, cyl.name, names);
     spec.cylinders.push_back(cyl);
   });
+  const std::string problem = start_pose_problem(spec, spec.start);
+  if (!problem.empty()) {
+    if (root.has("start")) root.fail(doc["start"], "start", problem);
+    throw WorldFileError(file, 0, "start", problem + " (the default start, (0, 0) facing +x)");
+  }
   return spec;
 }
 
@@ -237,12 +253,14 @@ WorldSpec parse_world(const std::string& yaml_text, const std::string& source_na
   }
 }
 
-WorldSpec load_world_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw WorldFileError(path, 0, "", "cannot open world file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_world(text.str(), path);
+WorldSpec load_world_file(const std::string& path, std::size_t max_bytes) {
+  std::string text;
+  try {
+    text = validation::read_bounded_file(path, max_bytes, "world file");
+  } catch (const validation::FileLimitError& e) {
+    throw WorldFileError(path, 0, "", e.what());
+  }
+  return parse_world(text, path);
 }
 
 }  // namespace pmesh::sim

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "idl/validation/bounded_file.h"
 #include "sim_ode/world_spec.h"
 
 namespace pmesh::sim {
@@ -23,8 +24,11 @@ class WorldFileError : public std::runtime_error {
   std::string field_;
 };
 
-// Loads and validates a world file.
-WorldSpec load_world_file(const std::string& path);
+// Loads and validates a world file: a regular file of at most `max_bytes` (a device or FIFO
+// that never ends is refused), every number finite and within its range (sim_ode/README.md),
+// the start pose clear of obstacles and inside the walls.
+WorldSpec load_world_file(const std::string& path,
+                          std::size_t max_bytes = validation::kMaxWorldFileBytes);
 
 // Parses world YAML text; `source_name` is what error messages call it.
 WorldSpec parse_world(const std::string& yaml_text, const std::string& source_name);

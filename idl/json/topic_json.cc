@@ -2,6 +2,7 @@
 
 #include "idl/json/internal/decoder.h"
 #include "idl/json/internal/encoder.h"
+#include "idl/json/json_limits.h"
 
 namespace pmesh::json {
 
@@ -29,12 +30,20 @@ OwnedSample<T> sample_from_json(const nlohmann::ordered_json& json) {
 }
 
 nlohmann::ordered_json parse_json_text(std::string_view text) {
+  if (json_nesting_depth(text) > kMaxJsonDepth) {
+    throw JsonError("JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
+                    " levels (no sample needs more): '" + excerpt(text) + "'");
+  }
   try {
     return nlohmann::ordered_json::parse(text.begin(), text.end());
   } catch (const nlohmann::ordered_json::parse_error& e) {
-    // nlohmann's message already says "at line L, column C"; the byte offset helps with long
-    // one-line samples.
-    throw JsonError("malformed JSON at byte " + std::to_string(e.byte) + ": " + e.what());
+    // nlohmann's message says "at line L, column C" and quotes the last token read, which can
+    // be a whole long string: keep the message short.
+    std::string what = e.what();
+    if (what.size() > 160) what = what.substr(0, 157) + "...";
+    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    throw JsonError("malformed JSON at byte " + std::to_string(e.byte) + " (near '" +
+                    excerpt(text, at > 10 ? at - 10 : 0, 30) + "'): " + what);
   }
 }
 

@@ -15,6 +15,8 @@ using std::chrono::nanoseconds;
 // reader can slow a writer down but never freeze it.
 constexpr auto kMaxBlocking = milliseconds(100);
 
+constexpr double kMaxQosSeconds = 86400;
+
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
     s.remove_prefix(1);
@@ -27,10 +29,13 @@ std::optional<nanoseconds> parse_duration(std::string_view key, std::string_view
   if (value == "none" || value == "inf" || value == "infinite") return std::nullopt;
   double seconds = 0;
   auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), seconds);
+  // Capped at a day: beyond, the nanosecond count would overflow (at about 292 years) long
+  // before the setting meant anything.
   if (ec != std::errc() || end != value.data() + value.size() || !(seconds > 0) ||
-      !std::isfinite(seconds)) {
-    throw std::invalid_argument("QoS " + std::string(key) + ": '" + std::string(value) +
-                                "' is not a positive number of seconds or 'none'");
+      !(seconds <= kMaxQosSeconds)) {
+    throw std::invalid_argument("QoS " + std::string(key) + ": '" +
+                                std::string(value.substr(0, 40)) +
+                                "' is not a number of seconds within (0, 86400] or 'none'");
   }
   return nanoseconds(static_cast<int64_t>(seconds * 1e9));
 }
@@ -55,6 +60,10 @@ QosSettings default_qos(QosKind kind, nanoseconds nominal_period) {
       s.deadline = nominal_period * 5 / 2;
       // A command older than five periods must not move the robot: readers drop it.
       s.lifespan = nominal_period * 5;
+      // One writer drives at a time: the strongest live one (a writer that misses its deadline
+      // or goes away hands over to the next).
+      s.exclusive_ownership = true;
+      s.ownership_strength = kControllerStrength;
       break;
     case QosKind::State:
       s.reliability = Reliability::Reliable;
@@ -113,14 +122,24 @@ QosOverride parse_qos_override(std::string_view spec) {
       else
         throw std::invalid_argument("QoS durability: '" + std::string(value) +
                                     "' is not volatile or transient-local");
+    } else if (key == "strength") {
+      int strength = -1;
+      auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), strength);
+      if (ec != std::errc() || end != value.data() + value.size() || strength < 0 ||
+          strength > kMaxStrength) {
+        throw std::invalid_argument("QoS strength: '" + std::string(value.substr(0, 40)) +
+                                    "' is not a count within [0, " + std::to_string(kMaxStrength) +
+                                    "]");
+      }
+      o.ownership_strength = strength;
     } else if (key == "deadline") {
       o.deadline = parse_duration(key, value);
     } else if (key == "lifespan") {
       o.lifespan = parse_duration(key, value);
     } else {
-      throw std::invalid_argument("QoS override '" + std::string(spec) + "': unknown key '" +
-                                  std::string(key) +
-                                  "' (reliability, depth, durability, deadline, lifespan)");
+      throw std::invalid_argument(
+          "QoS override '" + std::string(spec) + "': unknown key '" + std::string(key) +
+          "' (reliability, depth, durability, deadline, lifespan, strength)");
     }
   }
   return o;
@@ -135,6 +154,7 @@ QosSettings apply_overrides(QosSettings s, std::string_view topic,
     if (o.transient_local) s.transient_local = *o.transient_local;
     if (o.deadline) s.deadline = *o.deadline;
     if (o.lifespan) s.lifespan = *o.lifespan;
+    if (o.ownership_strength) s.ownership_strength = *o.ownership_strength;
   }
   return s;
 }
@@ -147,6 +167,7 @@ std::string describe(const QosSettings& s) {
       << ' ' << (s.transient_local ? "transient-local" : "volatile");
   if (s.deadline) out << " deadline=" << s.deadline->count() * 1e-9 << "s";
   if (s.lifespan) out << " lifespan=" << s.lifespan->count() * 1e-9 << "s";
+  if (s.exclusive_ownership) out << " exclusive strength=" << s.ownership_strength;
   return out.str();
 }
 
@@ -171,6 +192,10 @@ QosPtr make_dds_qos(const QosSettings& s) {
   }
   dds_qset_deadline(q.get(), s.deadline ? s.deadline->count() : DDS_INFINITY);
   dds_qset_lifespan(q.get(), s.lifespan ? s.lifespan->count() : DDS_INFINITY);
+  // Readers and writers must agree on the kind to match; the strength only matters on writers.
+  dds_qset_ownership(q.get(),
+                     s.exclusive_ownership ? DDS_OWNERSHIP_EXCLUSIVE : DDS_OWNERSHIP_SHARED);
+  if (s.exclusive_ownership) dds_qset_ownership_strength(q.get(), s.ownership_strength);
   return q;
 }
 

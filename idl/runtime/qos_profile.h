@@ -1,12 +1,12 @@
-// The mesh's QoS profiles, defined in this one place (the top-level README, "QoS"), and the command-line
-// overrides experiments use to change them.
+// The mesh's QoS profiles, defined in this one place (the top-level README, "QoS"), and the
+// command-line overrides experiments use to change them.
 //
 //   kind            reliability   history      other
 //   sensor data     best effort   keep last 1  deadline a little over the sensor period
 //   camera frames   best effort   keep last 1  large samples, fragmented by DDS
-//   wheel commands  reliable      keep last 1  deadline and lifespan: stale commands never move the
-//   robot state/status    reliable      keep last 1  transient-local, so late joiners see the last
-//   value
+//   wheel commands  reliable      keep last 1  exclusive ownership; deadline and lifespan:
+//                                              stale commands never move the robot
+//   state/status    reliable      keep last 1  transient-local, so late joiners see the last value
 //
 // A reader matches a writer only when the writer offers at least what the reader requests:
 // reliable satisfies best effort but not the other way round, and the writer's deadline must be
@@ -29,12 +29,22 @@ enum class QosKind { SensorData, CameraFrames, Command, State };
 
 enum class Reliability { BestEffort, Reliable };
 
+// Ownership strengths of WheelCommand writers (exclusive ownership: readers take the samples of
+// the strongest live writer only). The controller drives at the normal strength; an operator's
+// pmesh-topic pub writes below it unless told to take over, and then above it.
+inline constexpr int kControllerStrength = 100;
+inline constexpr int kOperatorStrength = 50;
+inline constexpr int kTakeOverStrength = 200;
+inline constexpr int kMaxStrength = 1000000;
+
 struct QosSettings {
   Reliability reliability = Reliability::BestEffort;
   int history_depth = 1;  // keep last N; 0 means keep all
   bool transient_local = false;
   std::optional<std::chrono::nanoseconds> deadline;  // none: no deadline
   std::optional<std::chrono::nanoseconds> lifespan;  // none: samples never expire
+  bool exclusive_ownership = false;                  // one writer per instance is obeyed (commands)
+  int ownership_strength = 0;                        // this writer's strength when exclusive
 };
 
 // The profile of one kind of topic. `nominal_period` is how often the topic's writers publish;
@@ -43,8 +53,9 @@ QosSettings default_qos(QosKind kind, std::chrono::nanoseconds nominal_period);
 
 // One override from the command line: `[TOPIC:]key=value[,key=value...]` where key is
 // reliability (reliable | best-effort), depth (N, 0 = keep all), deadline (seconds, or "none"),
-// lifespan (seconds, or "none"), durability (volatile | transient-local). Without TOPIC it
-// applies to every topic.
+// lifespan (seconds, or "none"), durability (volatile | transient-local), strength (the
+// ownership strength of this program's writers, 0..1000000). Seconds are within (0, 86400].
+// Without TOPIC it applies to every topic.
 struct QosOverride {
   std::string topic;  // empty: all topics
   std::optional<Reliability> reliability;
@@ -52,6 +63,7 @@ struct QosOverride {
   std::optional<bool> transient_local;
   std::optional<std::optional<std::chrono::nanoseconds>> deadline;
   std::optional<std::optional<std::chrono::nanoseconds>> lifespan;
+  std::optional<int> ownership_strength;
 };
 
 // Parses one override; throws std::invalid_argument naming the bad key or value.

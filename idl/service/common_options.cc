@@ -1,6 +1,7 @@
 #include "idl/service/common_options.h"
 
 #include "idl/service/internal/version.h"
+#include "idl/validation/cli_checks.h"
 
 namespace pmesh {
 
@@ -18,7 +19,7 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
   app.set_version_flag("--version", program + " (pioneer-mesh) " + project_version());
   app.add_option("--domain", options.domain,
                  "DDS domain id (0-230); every service of one mesh uses the same")
-      ->check(CLI::Range(0, 230))
+      ->check(validation::checked(validation::Range::closed(0, 230)))
       ->envname("PMESH_DOMAIN")
       ->capture_default_str();
   app.add_option("--robot", options.robot,
@@ -36,7 +37,8 @@ void add_common_options(CLI::App& app, CommonOptions& options, const std::string
          "--qos", options.qos,
          "QoS override [TOPIC:]key=value[,key=value]; keys: reliability (reliable|best-effort), "
          "depth (N, 0 = keep all), durability (volatile|transient-local), deadline (s|none), "
-         "lifespan (s|none). Repeatable; later ones win.")
+         "lifespan (s|none), strength (0-1000000, writers of exclusive topics). Repeatable; later "
+         "ones win.")
       ->each([](const std::string& spec) {
         // CLI11 turns only its own ValidationError into a usage error; anything else escaping
         // the parser would abort the program.

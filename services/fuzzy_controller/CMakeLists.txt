@@ -8,9 +8,10 @@ add_library(pmesh_fuzzy_core STATIC
   safety_policy.cc
   controller_core.cc
   evaluation_report.cc
+  internal/fll_checks.cc
   internal/fll_diagnostics.cc)
 target_include_directories(pmesh_fuzzy_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pmesh_fuzzy_core PUBLIC PkgConfig::FUZZYLITE)
+target_link_libraries(pmesh_fuzzy_core PUBLIC PkgConfig::FUZZYLITE pmesh_validation)
 # The rule base the program loads unless --rules says otherwise.
 target_compile_definitions(pmesh_fuzzy_core PUBLIC
   PMESH_FUZZY_DEFAULT_RULES="${CMAKE_CURRENT_SOURCE_DIR}/rules/pioneer_avoid.fll")
@@ -19,4 +20,4 @@ add_library(pmesh_fuzzy_service STATIC controller_service.cc)
 target_link_libraries(pmesh_fuzzy_service PUBLIC pmesh_fuzzy_core pmesh_service)
 
 add_executable(fuzzy-controller main.cc)
-target_link_libraries(fuzzy-controller PRIVATE pmesh_fuzzy_service)
+target_link_libraries(fuzzy-controller PRIVATE pmesh_fuzzy_service pmesh_validation)

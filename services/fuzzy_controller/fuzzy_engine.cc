@@ -2,20 +2,21 @@
 
 #include <fl/Headers.h>
 
-#include <fstream>
 #include <sstream>
 
+#include "idl/validation/bounded_file.h"
+#include "services/fuzzy_controller/internal/fll_checks.h"
 #include "services/fuzzy_controller/internal/fll_diagnostics.h"
 
 namespace pmesh::fuzzy {
 namespace {
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RuleBaseError(path + ": cannot open the rule base file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  try {
+    return validation::read_bounded_file(path, validation::kMaxRuleBaseBytes, "rule base");
+  } catch (const validation::FileLimitError& e) {
+    throw RuleBaseError(e.what());
+  }
 }
 
 // fuzzylite messages end with a newline and a backtrace-like "{at ...}" suffix; keep the first
@@ -75,6 +76,7 @@ FuzzyEngine::FuzzyEngine(std::unique_ptr<fl::Engine> engine, std::string origin,
   front_ = input(kFront);
   left_wheel_ = output(kLeftWheel);
   right_wheel_ = output(kRightWheel);
+  internal::check_fll_numbers(*engine_, fll, origin_);
   std::string status;
   if (!engine_->isReady(&status)) {
     std::string summary;

@@ -8,19 +8,22 @@
 
 #include "idl/service/common_options.h"
 #include "idl/service/service_context.h"
+#include "idl/validation/cli_checks.h"
 #include "services/fuzzy_controller/controller_service.h"
 #include "services/fuzzy_controller/evaluation_report.h"
 #include "services/fuzzy_controller/fuzzy_engine.h"
 
 namespace {
 
+using pmesh::validation::checked;
+using pmesh::validation::Range;
+
+// The accepted ranges, also in the README's flag table.
+constexpr Range kSonarIndex = Range::closed(0, 31);
+constexpr Range kDistance = Range::closed(0, 1000, "m");
+constexpr Range kAge = Range::above(0, 60, "s");
+
 int evaluate(const std::string& rules, const std::vector<double>& values) {
-  for (double v : values) {
-    if (!std::isfinite(v)) {
-      std::fprintf(stderr, "fuzzy-controller: --eval values must be finite distances in metres\n");
-      return 2;
-    }
-  }
   try {
     pmesh::fuzzy::FuzzyEngine engine = pmesh::fuzzy::FuzzyEngine::from_file(rules);
     const pmesh::fuzzy::EngineInputs inputs{values[0], values[1], values[2]};
@@ -54,50 +57,51 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--eval", eval,
                  "evaluate the rule base for LEFT RIGHT FRONT (metres) and exit, without DDS")
-      ->expected(3);
+      ->expected(3)
+      ->check(checked(kDistance));
   app.add_option("--left-sonars", fusion.left_sonars, "sonars whose minimum is left_front")
-      ->check(CLI::Range(0, 31))
+      ->check(checked(kSonarIndex))
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--right-sonars", fusion.right_sonars, "sonars whose minimum is right_front")
-      ->check(CLI::Range(0, 31))
+      ->check(checked(kSonarIndex))
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--front-sonars", fusion.front_sonars,
                  "sonars whose minimum is front without stereo")
-      ->check(CLI::Range(0, 31))
+      ->check(checked(kSonarIndex))
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--max-reading-age", fusion.max_reading_age_s,
                  "sonar readings older than this are ignored, s")
-      ->check(CLI::NonNegativeNumber)
+      ->check(checked(kAge))
       ->capture_default_str();
   app.add_option("--stereo-max-age", fusion.stereo_max_age_s,
                  "stereo results older than this are stale, s")
-      ->check(CLI::NonNegativeNumber)
+      ->check(checked(kAge))
       ->capture_default_str();
   app.add_option("--front-path-half-width", fusion.front_path_half_width_m,
                  "sonar front: only echoes that can lie within this distance of the robot's axis, "
                  "m (0: all)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(checked(Range::closed(0, 10, "m")))
       ->capture_default_str();
   app.add_option("--blind-zone", fusion.stereo_blind_zone_m, "the camera's blind zone, m")
-      ->check(CLI::NonNegativeNumber)
+      ->check(checked(Range::closed(0, 5, "m")))
       ->capture_default_str();
   app.add_flag("--no-stereo", no_stereo, "sonar only: do not read StereoObstacle");
   app.add_option("--stereo-robot", config.stereo_robot,
                  "key of the StereoObstacle samples (default: --robot)");
   app.add_option("--emergency-stop", safety.emergency_stop_m,
                  "emergency-stop distance on the forward sonars, m")
-      ->check(CLI::NonNegativeNumber)
+      ->check(checked(Range::closed(0.1, 5, "m")))
       ->capture_default_str();
   app.add_option("--emergency-sonars", safety.emergency_sonars, "sonars the emergency stop watches")
-      ->check(CLI::Range(0, 31))
+      ->check(checked(kSonarIndex))
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--scan-timeout", config.scan_timeout_s,
                  "no SonarScan for this long stops the robot, s")
-      ->check(CLI::PositiveNumber)
+      ->check(checked(Range::above(0, 10, "s")))
       ->capture_default_str();
   app.add_option("--preferred-turn", preferred, "turn-hold direction before any decisive turn")
       ->check(CLI::IsMember({"left", "right"}))
@@ -105,6 +109,11 @@ int main(int argc, char** argv) {
   app.add_flag("--no-turn-hold", no_turn_hold,
                "do not hold the turn when the rules cancel out with the front blocked");
   CLI11_PARSE(app, argc, argv);
+  if (safety.emergency_sonars.empty()) {
+    // An empty list would switch the emergency stop off.
+    std::fprintf(stderr, "fuzzy-controller: --emergency-sonars: give at least one sonar\n");
+    return 2;
+  }
 
   if (!eval.empty()) return evaluate(rules, eval);
 

@@ -7,6 +7,7 @@ pmesh_add_present_subdirectories()
 add_library(pmesh_sip_bridge_core STATIC
   bridge_core.cc
   command_gate.cc
+  command_ownership.cc
   internal/fd_io.cc
   odometry.cc
   serial_link.cc

@@ -5,7 +5,12 @@
 #include <cstdio>
 
 #include "idl/service/service_context.h"
+#include "idl/validation/cli_checks.h"
 #include "services/sip_bridge/sip_bridge.h"
+
+namespace {
+constexpr auto kCommandTimeout = pmesh::validation::Range::closed(0.05, 60, "s");
+}  // namespace
 
 int main(int argc, char** argv) {
   pmesh::CommonOptions common;
@@ -25,7 +30,7 @@ int main(int argc, char** argv) {
   app.add_option("--command-timeout", command_timeout_s,
                  "seconds without a fresh WheelCommand before the robot is stopped")
       ->capture_default_str()
-      ->check(CLI::Range(0.05, 60.0));
+      ->check(pmesh::validation::checked(kCommandTimeout));
   CLI11_PARSE(app, argc, argv);
   try {
     (void)pmesh::sip_bridge::make_link(link);  // flag errors before joining the mesh
@@ -37,7 +42,7 @@ int main(int argc, char** argv) {
   return pmesh::run_service("sip-bridge", common, [&](pmesh::ServiceContext& ctx) {
     pmesh::sip_bridge::BridgeConfig config;
     config.commands.timeout =
-        std::chrono::nanoseconds(static_cast<int64_t>(std::llround(command_timeout_s * 1e9)));
+        pmesh::validation::checked_seconds("--command-timeout", command_timeout_s, kCommandTimeout);
     pmesh::sip_bridge::SipBridge bridge(
         ctx.participant(), config, pmesh::sip_bridge::make_link(link),
         [&ctx] { return ctx.stop_requested(); },

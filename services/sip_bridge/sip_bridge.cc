@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "idl/runtime/clock.h"
+#include "idl/runtime/matched_writers.h"
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
+#include "services/sip_bridge/command_ownership.h"
 #include "services/sip_bridge/serial_link.h"
 #include "services/sip_bridge/tcp_link.h"
 
@@ -104,10 +106,12 @@ class SipBridge::Impl {
       [[maybe_unused]] const auto r = ::read(wake_fd_, &count, sizeof count);
 
       pending.clear();
-      commands_.take_each([&](const pmesh_WheelCommand& c, const dds_sample_info_t&) {
+      commands_.take_each([&](const pmesh_WheelCommand& c, const dds_sample_info_t& info) {
         pending.push_back(WheelRequest{c.left_mps, c.right_mps, c.stamp_ns});
+        note_owner(info.publication_handle);
       });
       const auto now = std::chrono::steady_clock::now();
+      check_writers(now);
       const int64_t wall = now_ns();
       for (const WheelRequest& request : pending)
         core_.command(request, now, wall);
@@ -125,12 +129,36 @@ class SipBridge::Impl {
   }
 
  private:
+  // Exclusive ownership has DDS deliver one writer's commands at a time; a new one is logged.
+  void note_owner(uint64_t writer) {
+    if (!ownership_.on_command(writer)) return;
+    if (ownership_.owner_changes() == 0) {
+      spdlog::info("WheelCommand from {}", ownership_.describe(writer));
+    } else {
+      spdlog::warn("WheelCommand owner changed to {} ({} change{} so far)",
+                   ownership_.describe(writer), ownership_.owner_changes(),
+                   ownership_.owner_changes() == 1 ? "" : "s");
+    }
+  }
+
+  // Once a second: who could drive, and whether two of them tie at the top strength.
+  void check_writers(std::chrono::steady_clock::time_point now) {
+    if (now < next_writer_check_) return;
+    next_writer_check_ = now + std::chrono::seconds(1);
+    std::vector<WriterInfo> writers;
+    for (const MatchedWriter& w : matched_writers(commands_.handle()))
+      writers.push_back({w.handle, w.guid, w.strength});
+    if (const auto warning = ownership_.on_writers(writers)) spdlog::warn("{}", *warning);
+  }
+
   std::unique_ptr<ByteLink> link_;
   std::function<bool()> stop_;
   std::function<void(LinkStatus, const std::string&)> on_link_;
   DdsSink sink_;
   Reader<pmesh_WheelCommand> commands_;
   BridgeCore core_;
+  CommandOwnership ownership_;
+  std::chrono::steady_clock::time_point next_writer_check_{};
   int wake_fd_ = -1;
 };
 

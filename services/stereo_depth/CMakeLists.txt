@@ -22,7 +22,7 @@ add_library(pmesh_stereo STATIC
   triangulator.cc
   window_matcher.cc)
 target_include_directories(pmesh_stereo PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pmesh_stereo PUBLIC ${OpenCV_LIBS})
+target_link_libraries(pmesh_stereo PUBLIC ${OpenCV_LIBS} pmesh_validation)
 # The matcher's inner loop wants full optimisation even in other build types; portable flags only.
 # -fno-math-errno lets sqrt vectorise; it changes nothing else (the library never reads errno).
 target_compile_options(pmesh_stereo PRIVATE -O3 -fno-math-errno)
@@ -38,14 +38,14 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
 endif()
 
 add_executable(stereo-calibrate stereo_calibrate_main.cc)
-target_link_libraries(stereo-calibrate PRIVATE pmesh_stereo CLI11::CLI11)
+target_link_libraries(stereo-calibrate PRIVATE pmesh_stereo pmesh_validation CLI11::CLI11)
 
 add_executable(stereo-accuracy stereo_accuracy_main.cc)
-target_link_libraries(stereo-accuracy PRIVATE pmesh_stereo CLI11::CLI11)
+target_link_libraries(stereo-accuracy PRIVATE pmesh_stereo pmesh_validation CLI11::CLI11)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stereo_depth_main.cc)
   add_library(pmesh_stereo_service STATIC stereo_depth_service.cc frame_source.cc)
   target_link_libraries(pmesh_stereo_service PUBLIC pmesh_stereo pmesh_service spdlog::spdlog)
   add_executable(stereo-depth stereo_depth_main.cc)
-  target_link_libraries(stereo-depth PRIVATE pmesh_stereo_service CLI11::CLI11)
+  target_link_libraries(stereo-depth PRIVATE pmesh_stereo_service pmesh_validation CLI11::CLI11)
 endif()

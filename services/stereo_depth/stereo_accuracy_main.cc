@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "idl/validation/cli_checks.h"
 #include "services/stereo_depth/disparity_accuracy.h"
 #include "services/stereo_depth/stereo_pipeline.h"
 #include "services/stereo_depth/synthetic_scene.h"
@@ -53,8 +54,11 @@ int main(int argc, char** argv) {
   int max_disparity = 127;
   app.add_option("--data-dir", data, "folder with aloeL.jpg, aloeR.jpg, aloeGT.png")
       ->capture_default_str();
-  app.add_option("--width", width, "width the Aloe pair is scaled to")->capture_default_str();
+  app.add_option("--width", width, "width the Aloe pair is scaled to")
+      ->check(pmesh::validation::checked(pmesh::validation::Range::closed(64, 8192)))
+      ->capture_default_str();
   app.add_option("--max-disparity", max_disparity, "largest disparity searched")
+      ->check(pmesh::validation::checked(pmesh::validation::Range::closed(1, 1023)))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {

@@ -6,10 +6,13 @@
 #include <cstdio>
 #include <exception>
 
+#include "idl/validation/cli_checks.h"
 #include "services/stereo_depth/chessboard_calibrator.h"
 
 int main(int argc, char** argv) {
   using namespace pmesh::stereo;
+  using pmesh::validation::checked;
+  using pmesh::validation::Range;
   CLI::App app{
       "stereo-calibrate: stereo calibration (Zhang) and rectification (Bouguet) from chessboard "
       "pairs"};
@@ -20,13 +23,17 @@ int main(int argc, char** argv) {
   app.add_option("--left-glob", left_glob, "left images, e.g. 'data/left*.jpg' (sorted)");
   app.add_option("--right-glob", right_glob, "right images, e.g. 'data/right*.jpg' (sorted)");
   app.add_option("--board-width", input.board.width, "inner corners per row")
+      ->check(checked(Range::closed(2, 100)))
       ->capture_default_str();
   app.add_option("--board-height", input.board.height, "inner corners per column")
+      ->check(checked(Range::closed(2, 100)))
       ->capture_default_str();
   app.add_option("--square-size", input.square_size_m, "chessboard square size, metres")
+      ->check(checked(Range::above(0, 1, "m")))
       ->capture_default_str();
   app.add_option("--alpha", input.alpha,
                  "rectification free scaling, 0 (valid pixels only) to 1 (all)")
+      ->check(checked(Range::closed(0, 1)))
       ->capture_default_str();
   app.add_option("-o,--output", output, "calibration file to write (OpenCV YAML)")
       ->capture_default_str();

@@ -1,6 +1,9 @@
 #include "services/stereo_depth/stereo_calibration.h"
 
+#include <cmath>
 #include <filesystem>
+
+#include "idl/validation/bounded_file.h"
 
 namespace pmesh::stereo {
 namespace {
@@ -25,7 +28,31 @@ cv::Mat read_matrix(const cv::FileStorage& fs, const std::string& path, const ch
                            (cols < 0 ? std::string("N") : std::to_string(cols)));
   }
   m.convertTo(m, CV_64F);
+  // A NaN or an infinity anywhere would turn every depth into NaN, which compares false with
+  // every threshold: "no obstacle" with one right ahead.
+  for (int r = 0; r < m.rows; ++r) {
+    for (int c = 0; c < m.cols; ++c) {
+      if (!std::isfinite(m.at<double>(r, c))) {
+        throw CalibrationError(path + ": field '" + field + "' has a non-finite element at (" +
+                               std::to_string(r) + ", " + std::to_string(c) + ")");
+      }
+    }
+  }
   return m;
+}
+
+// Q maps (x, y, disparity) to a point; it can triangulate only with a focal length Q(2,3) and a
+// baseline term Q(3,2) that are both non-zero. A zero or near-zero Q would give infinite depths.
+void check_triangulation(const cv::Mat& Q, const std::string& path) {
+  const double f = Q.at<double>(2, 3);
+  const double inv_baseline = Q.at<double>(3, 2);
+  if (!(std::abs(f) > 1e-6)) {
+    throw CalibrationError(path + ": field 'Q' cannot triangulate: Q(2,3), the focal length, is " +
+                           std::to_string(f));
+  }
+  if (!(std::abs(inv_baseline) > 1e-9)) {
+    throw CalibrationError(path + ": field 'Q' cannot triangulate: Q(3,2), -1/baseline, is zero");
+  }
 }
 
 }  // namespace
@@ -69,6 +96,12 @@ StereoCalibration StereoCalibration::rectified(cv::Size size, double focal_px, d
 
 StereoCalibration StereoCalibration::load(const std::string& path) {
   if (!std::filesystem::exists(path)) throw CalibrationError(path + ": calibration file not found");
+  try {
+    // OpenCV reads the file itself: a device that never ends must not reach it.
+    validation::check_regular_file(path, validation::kMaxCalibrationFileBytes, "calibration file");
+  } catch (const validation::FileLimitError& e) {
+    throw CalibrationError(e.what());
+  }
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ)) {
@@ -85,8 +118,9 @@ StereoCalibration StereoCalibration::load(const std::string& path) {
   if (h.empty() || !h.isInt())
     throw CalibrationError(path + ": missing integer field 'image_height'");
   c.image_size = cv::Size(static_cast<int>(w), static_cast<int>(h));
-  if (c.image_size.width <= 0 || c.image_size.height <= 0) {
-    throw CalibrationError(path + ": image_width and image_height must be positive");
+  if (c.image_size.width <= 0 || c.image_size.height <= 0 || c.image_size.width > 16384 ||
+      c.image_size.height > 16384) {
+    throw CalibrationError(path + ": image_width and image_height must be within [1, 16384]");
   }
   c.K1 = read_matrix(fs, path, "K1", 3, 3);
   c.D1 = read_matrix(fs, path, "D1", -1, -1);
@@ -101,7 +135,9 @@ StereoCalibration StereoCalibration::load(const std::string& path) {
   c.P1 = read_matrix(fs, path, "P1", 3, 4);
   c.P2 = read_matrix(fs, path, "P2", 3, 4);
   c.Q = read_matrix(fs, path, "Q", 4, 4);
-  if (c.P2.at<double>(0, 0) <= 0) throw CalibrationError(path + ": field 'P2' has no focal length");
+  check_triangulation(c.Q, path);
+  if (!(c.P2.at<double>(0, 0) > 0))
+    throw CalibrationError(path + ": field 'P2' has no focal length");
   if (c.P2.at<double>(0, 3) == 0) {
     throw CalibrationError(path + ": field 'P2' has zero baseline (is it a horizontal rig?)");
   }

@@ -6,8 +6,32 @@
 #include <vector>
 
 #include "idl/service/service_context.h"
+#include "idl/validation/cli_checks.h"
 #include "services/stereo_depth/frame_source.h"
 #include "services/stereo_depth/stereo_depth_service.h"
+
+namespace {
+
+using pmesh::validation::checked;
+using pmesh::validation::Range;
+
+// Options that pass their own ranges but not together; empty when consistent.
+std::string inconsistency(const pmesh::stereo::PipelineOptions& p) {
+  if (p.matcher.window % 2 == 0) return "--window must be odd";
+  if (p.contours.element_size % 2 == 0) return "--morph-size must be odd";
+  if (p.matcher.min_disparity >= p.matcher.max_disparity)
+    return "--min-disparity must be below --max-disparity";
+  if (p.contours.canny_low > p.contours.canny_high)
+    return "--canny-low must not exceed --canny-high";
+  if (!(p.front.roi_left < p.front.roi_right) || !(p.front.roi_top < p.front.roi_bottom))
+    return "--roi: left must be below right and top below bottom";
+  if (!(p.front.min_forward_m < p.front.max_forward_m))
+    return "--max-range must be beyond the nearest range considered (" +
+           std::to_string(p.front.min_forward_m) + " m)";
+  return {};
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace pmesh::stereo;
@@ -28,15 +52,20 @@ int main(int argc, char** argv) {
                  "pairs to process: OpenCV image list (XML/YAML) or text 'left right' lines");
   app.add_flag("--loop", config.loop_files, "repeat the files forever");
   app.add_option("--rate", config.file_rate_hz, "frames per second from files")
+      ->check(checked(Range::above(0, 1000, "Hz")))
       ->capture_default_str();
-  app.add_option("--camera-left", config.camera_left, "left camera index (VideoCapture)");
-  app.add_option("--camera-right", config.camera_right, "right camera index (VideoCapture)");
+  app.add_option("--camera-left", config.camera_left, "left camera index (VideoCapture)")
+      ->check(checked(Range::closed(-1, 99)));
+  app.add_option("--camera-right", config.camera_right, "right camera index (VideoCapture)")
+      ->check(checked(Range::closed(-1, 99)));
   app.add_option("--camera", config.camera, "only StereoFrame samples of this camera rig");
   app.add_option("--debug-dir", config.debug_dir,
                  "write rectified, morphology, contour and match images here");
   app.add_option("--debug-every", config.debug_every, "debug images for every n-th frame")
+      ->check(checked(Range::closed(1, 1e6)))
       ->capture_default_str();
   app.add_option("--max-points", config.max_points, "3D points published per frame (<= 512)")
+      ->check(checked(Range::closed(0, 512)))
       ->capture_default_str();
 
   std::string mode = "best";
@@ -46,37 +75,60 @@ int main(int argc, char** argv) {
          "(NCC + sub-pixel + left-right check + coarse-to-fine + no horizontal edges)")
       ->check(CLI::IsMember({"published", "ncc", "best"}))
       ->capture_default_str();
-  app.add_option("--window", p.matcher.window, "matching window N (odd)")->capture_default_str();
-  app.add_option("--min-disparity", p.matcher.min_disparity)->capture_default_str();
-  app.add_option("--max-disparity", p.matcher.max_disparity)->capture_default_str();
-  app.add_option("--threshold", p.matcher.threshold, "minimum best cosine")->capture_default_str();
+  app.add_option("--window", p.matcher.window, "matching window N (odd)")
+      ->check(checked(Range::closed(3, 63)))
+      ->capture_default_str();
+  app.add_option("--min-disparity", p.matcher.min_disparity)
+      ->check(checked(Range::closed(0, 1023)))
+      ->capture_default_str();
+  app.add_option("--max-disparity", p.matcher.max_disparity)
+      ->check(checked(Range::closed(1, 1023)))
+      ->capture_default_str();
+  app.add_option("--threshold", p.matcher.threshold, "minimum best cosine")
+      ->check(checked(Range::closed(-1, 1)))
+      ->capture_default_str();
   app.add_option("--morph-shape", p.contours.element_shape, "0 rect, 1 cross, 2 ellipse")
+      ->check(checked(Range::closed(0, 2)))
       ->capture_default_str();
   app.add_option("--morph-size", p.contours.element_size, "morphology element size (odd)")
+      ->check(checked(Range::closed(1, 31)))
       ->capture_default_str();
   app.add_option("--opening", p.contours.opening_iterations, "opening iterations")
+      ->check(checked(Range::closed(0, 20)))
       ->capture_default_str();
   app.add_option("--closing-repeats", p.contours.closing_repeats, "closings after the opening")
+      ->check(checked(Range::closed(0, 20)))
       ->capture_default_str();
-  app.add_option("--canny-low", p.contours.canny_low)->capture_default_str();
-  app.add_option("--canny-high", p.contours.canny_high)->capture_default_str();
+  app.add_option("--canny-low", p.contours.canny_low)
+      ->check(checked(Range::closed(0, 10000)))
+      ->capture_default_str();
+  app.add_option("--canny-high", p.contours.canny_high)
+      ->check(checked(Range::closed(0, 10000)))
+      ->capture_default_str();
   double pitch_deg = 0;
   app.add_option("--camera-height", p.mount.height_m, "camera height above the floor, m")
+      ->check(checked(Range::closed(0, 5, "m")))
       ->capture_default_str();
   app.add_option("--camera-forward", p.mount.forward_m, "camera ahead of the robot origin, m")
+      ->check(checked(Range::closed(-2, 2, "m")))
       ->capture_default_str();
   app.add_option("--camera-pitch", pitch_deg, "camera pitch, degrees, positive down")
+      ->check(checked(Range::closed(-90, 90, "degrees")))
       ->capture_default_str();
   app.add_option("--max-range", p.front.max_forward_m, "ignore obstacles farther than this, m")
+      ->check(checked(Range::above(0, 20, "m")))
       ->capture_default_str();
   std::vector<double> roi;
   app.add_option("--roi", roi,
                  "image region searched for the front obstacle: left top right bottom, fractions")
-      ->expected(4);
+      ->expected(4)
+      ->check(checked(Range::closed(0, 1)));
   app.add_option("--half-width", p.front.half_width_m, "front region half width, m")
+      ->check(checked(Range::above(0, 10, "m")))
       ->capture_default_str();
   app.add_option("--min-cluster", p.front.min_cluster,
                  "points that must agree on the nearest disparity")
+      ->check(checked(Range::closed(1, 10000)))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -93,6 +145,10 @@ int main(int argc, char** argv) {
     p.matcher.lr_check = true;
     p.matcher.coarse_to_fine = true;
     p.contours.max_edge_slope = 2.0;
+  }
+  if (const std::string why = inconsistency(p); !why.empty()) {
+    std::fprintf(stderr, "stereo-depth: %s\n", why.c_str());
+    return 2;
   }
   if (left.empty() != right.empty()) {
     std::fprintf(stderr, "stereo-depth: --left and --right go together\n");

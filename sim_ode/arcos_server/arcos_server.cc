@@ -1,5 +1,6 @@
 #include "sim_ode/arcos_server/arcos_server.h"
 
+#include <spdlog/spdlog.h>
 #include <termios.h>
 
 #include <optional>
@@ -34,7 +35,9 @@ struct Link {
   Sync sync = Sync::WantSync0;
   arcos::PacketParser parser;
   std::vector<uint8_t> out;
-  std::size_t out_sent = 0;  // bytes of `out` already written
+  std::size_t out_sent = 0;        // bytes of `out` already written
+  nanoseconds last_valid_wall{0};  // wall clock: connected, or the last well-formed command
+  std::string peer;                // TCP: the client's address, for the log
 };
 
 }  // namespace
@@ -65,6 +68,7 @@ class ArcosServer::Impl {
     now_ = now;
     if (tcp_) service(*tcp_);
     if (tcp_ && !tcp_->fd.valid()) end_tcp();
+    drop_quiet_client();
     accept_clients();
     if (pty_) service(*pty_);
     run_watchdog();
@@ -83,19 +87,45 @@ class ArcosServer::Impl {
   const ArcosServerStats& stats() const { return stats_; }
 
  private:
+  nanoseconds wall_now() const {
+    if (config_.wall_clock) return config_.wall_clock();
+    return std::chrono::duration_cast<nanoseconds>(
+        std::chrono::steady_clock::now().time_since_epoch());
+  }
+
   void accept_clients() {
     for (;;) {
       UniqueFd fd = internal::accept_client(listener_.get());
       if (!fd.valid()) return;
       if (tcp_) {
         ++stats_.refused_connections;  // closed by fd's destructor: the client sees EOF
+        spdlog::warn("ARCOS server: refused client {}: {} holds the session",
+                     internal::peer_name(fd.get()), tcp_->peer);
         continue;
       }
       ++stats_.connections;
       tcp_.emplace();
+      tcp_->peer = internal::peer_name(fd.get());
       tcp_->fd = std::move(fd);
       tcp_->peer_present = true;
+      tcp_->last_valid_wall = wall_now();
+      spdlog::info("ARCOS server: client {} connected", tcp_->peer);
     }
+  }
+
+  // A TCP client that stays quiet loses the session, so that it cannot lock the robot away.
+  void drop_quiet_client() {
+    if (!tcp_ || !tcp_->fd.valid()) return;
+    const bool open = tcp_->sync == Sync::Open;
+    const nanoseconds limit = open ? config_.open_idle_timeout : config_.idle_timeout;
+    if (limit.count() <= 0) return;
+    const nanoseconds quiet = wall_now() - tcp_->last_valid_wall;
+    if (quiet < limit) return;
+    spdlog::warn("ARCOS server: dropped client {}: {} for {:.1f} s", tcp_->peer,
+                 open ? "no command after OPEN" : "no valid packet", quiet.count() * 1e-9);
+    ++stats_.idle_drops;
+    tcp_->fd.reset();
+    end_tcp();
   }
 
   // Reads what the link has and handles every complete packet.
@@ -151,6 +181,7 @@ class ArcosServer::Impl {
       return;
     }
     ++stats_.commands;
+    if (link.socket) link.last_valid_wall = wall_now();
     if (link.sync != Sync::Open) {
       handle_sync(link, *cmd);
       return;

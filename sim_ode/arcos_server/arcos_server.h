@@ -11,10 +11,17 @@
 // stops the robot and ends its session. A pty peer that hangs up stops the robot too, but the
 // session stays open, as a real robot's does when its serial cable is pulled: the next peer sees
 // SIPs and must CLOSE and resync. Commands other than sync and OPEN/CLOSE act only while open.
+//
+// A quiet TCP client cannot hold the robot: one that sends no valid packet for idle_timeout
+// before OPEN, or no command (PULSE counts) for open_idle_timeout after it, is dropped (the
+// robot stopped, the event logged and counted in idle_drops), so the next client can connect.
+// These two run on the wall clock, not the simulated one: they judge a network peer, which
+// talks in wall time whatever the simulation speed (the bridge pulses every wall second).
 #pragma once
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -32,6 +39,11 @@ struct ArcosServerConfig {
   std::string robot_subtype = "p3at";
   std::chrono::nanoseconds sip_period = std::chrono::milliseconds(100);
   std::chrono::nanoseconds watchdog = std::chrono::seconds(2);
+  // TCP session timeouts on the wall clock (0: never): before OPEN, no valid packet; after OPEN,
+  // no command, for this long.
+  std::chrono::nanoseconds idle_timeout = std::chrono::seconds(5);
+  std::chrono::nanoseconds open_idle_timeout = std::chrono::seconds(2);  // the watchdog time
+  std::function<std::chrono::nanoseconds()> wall_clock;    // empty: steady_clock; tests inject one
   double dist_conv_factor = arcos::p3at::kDistConvFactor;  // SIP x/y units per mm is 1/this
   double vel2_divisor = arcos::p3at::kVel2DivisorMmS;      // mm/s per VEL2 unit
 };
@@ -49,6 +61,7 @@ struct ArcosServerStats {
   uint64_t refused_connections = 0;  // TCP clients turned away while another one was connected
   uint64_t bad_lengths = 0;          // packets with an impossible byte count
   uint64_t disconnects = 0;          // TCP clients gone, pty peers hung up
+  uint64_t idle_drops = 0;           // TCP clients dropped for staying quiet (also disconnects)
 };
 
 class ArcosServer {

@@ -69,7 +69,8 @@ class Decoder {
       for (const char* k : known_)
         known = known || key == k;
       if (known) continue;
-      std::string message = std::string(type_) + ": unknown field '" + key + "'";
+      const std::string shown = key.size() > 40 ? key.substr(0, 37) + "..." : key;
+      std::string message = std::string(type_) + ": unknown field '" + shown + "'";
       if (!path_.empty()) message += " in " + path_;
       message += " (fields:";
       for (const char* k : known_)
@@ -117,9 +118,22 @@ class Decoder {
     return path_.empty() ? std::string(name) : path_ + "." + name;
   }
 
+  // A short description: containers by their size (dumping them would copy, and recurse through,
+  // all of the input), strings cut to a few characters.
   static std::string describe(const nlohmann::ordered_json& j) {
-    std::string text = j.dump();
-    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    std::string text;
+    if (j.is_array()) {
+      text = "of " + std::to_string(j.size()) + " elements";
+    } else if (j.is_object()) {
+      text = "with " + std::to_string(j.size()) + " keys";
+    } else if (j.is_string()) {
+      const std::string& s = j.get_ref<const std::string&>();
+      text = nlohmann::ordered_json(s.substr(0, 37))
+                 .dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) +
+             (s.size() > 37 ? "..." : "");
+    } else {
+      text = j.dump();
+    }
     return std::string(j.type_name()) + " " + text;
   }
 
@@ -152,7 +166,7 @@ class Decoder {
       }
       value = static_cast<F>(i);
     } else if (j.is_number_float()) {
-      fail(path, "expected an integer " + range + ", got " + j.dump());
+      fail(path, "expected an integer " + range + ", got " + describe(j));
     } else {
       fail(path, "expected an integer, got " + describe(j));
     }

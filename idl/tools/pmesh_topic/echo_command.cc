@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "idl/service/shutdown_signal.h"
+#include "idl/validation/cli_checks.h"
 
 namespace pmesh::topic_tool {
 
@@ -12,11 +13,12 @@ CLI::App* add_echo_command(CLI::App& app, EchoOptions& options) {
   cmd->add_option("topic", options.topic, "Topic name, e.g. SonarScan")->required();
   cmd->add_option("-n,--count", options.count,
                   "Exit after this many samples (0: until interrupted)")
+      ->check(validation::checked(validation::Range::closed(0, 1e15)))
       ->capture_default_str();
   cmd->add_option("--timeout", options.timeout_s,
                   "Give up after this many seconds, exit code 1 when fewer than --count samples "
                   "came (0: never)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(validation::checked(validation::Range::closed(0, 1e9, "s")))
       ->capture_default_str();
   cmd->footer(
       "Only samples of --robot are shown when --robot (or PMESH_ROBOT) is given; all robots "

@@ -4,6 +4,7 @@
 
 #include "idl/service/shutdown_signal.h"
 #include "idl/tools/pmesh_topic/rate_meter.h"
+#include "idl/validation/cli_checks.h"
 
 namespace pmesh::topic_tool {
 namespace {
@@ -26,13 +27,13 @@ CLI::App* add_hz_command(CLI::App& app, HzOptions& options) {
   auto* cmd = app.add_subcommand("hz", "Measure a topic's rate, intervals and lost samples");
   cmd->add_option("topic", options.topic, "Topic name, e.g. SonarScan")->required();
   cmd->add_option("--window", options.window_s, "Seconds per report line")
-      ->check(CLI::Range(0.05, 3600.0))
+      ->check(validation::checked(validation::Range::closed(0.05, 3600, "s")))
       ->capture_default_str();
   cmd->add_option("--duration", options.duration_s,
                   "Stop after this many seconds and print the total; exit code 1 when no sample "
                   "came (0: until "
                   "interrupted)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(validation::checked(validation::Range::closed(0, 1e9, "s")))
       ->capture_default_str();
   return cmd;
 }

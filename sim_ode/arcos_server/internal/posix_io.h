@@ -39,6 +39,8 @@ UniqueFd open_listener(const std::string& address, uint16_t port);
 uint16_t bound_port(int fd);
 // A pending connection, non-blocking, or an invalid fd when there is none.
 UniqueFd accept_client(int listener);
+// "127.0.0.1:50123" for a connected socket, "?" when unknown.
+std::string peer_name(int fd);
 
 struct Pty {
   UniqueFd master;

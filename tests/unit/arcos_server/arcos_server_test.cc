@@ -433,5 +433,87 @@ TEST_F(ArcosServerTest, PtySession) {
   std::filesystem::remove(link);
 }
 
+// The session timeouts run on the wall clock; the test owns that clock too.
+class ArcosSessionTimeoutTest : public ArcosServerTest {
+ protected:
+  ArcosSessionTimeoutTest() {
+    config_.wall_clock = [this] { return wall_; };
+  }
+  void poll_once() { server_->poll(now_); }
+  std::chrono::nanoseconds wall_{1s};
+};
+
+TEST_F(ArcosSessionTimeoutTest, AClientThatSendsNothingIsDroppedSoAnotherCanConnect) {
+  start();
+  TestClient quiet = TestClient::tcp(server_->port());
+  ASSERT_TRUE(until([&] { return server_->stats().connections == 1; }));
+  wall_ += 4900ms;
+  poll_once();
+  EXPECT_EQ(server_->stats().idle_drops, 0u);
+  wall_ += 200ms;  // five seconds without a valid packet
+  ASSERT_TRUE(until([&] { return quiet.eof; }, {&quiet}));
+  EXPECT_EQ(server_->stats().idle_drops, 1u);
+  TestClient real = TestClient::tcp(server_->port());
+  handshake(real);
+  EXPECT_EQ(server_->stats().connections, 2u);
+  EXPECT_EQ(server_->stats().refused_connections, 0u);
+}
+
+TEST_F(ArcosSessionTimeoutTest, GarbageIsNotAValidPacket) {
+  start();
+  TestClient noisy = TestClient::tcp(server_->port());
+  ASSERT_TRUE(until([&] { return server_->stats().connections == 1; }));
+  for (int i = 0; i < 6; ++i) {
+    noisy.send_raw({0x13, 0x37, 0x00, 0xFF});
+    const auto garbage = server_->stats().garbage_bytes;
+    ASSERT_TRUE(
+        until([&] { return server_->stats().garbage_bytes > garbage || noisy.eof; }, {&noisy}));
+    wall_ += 1s;
+  }
+  ASSERT_TRUE(until([&] { return noisy.eof; }, {&noisy}));
+  EXPECT_EQ(server_->stats().idle_drops, 1u);
+}
+
+TEST_F(ArcosSessionTimeoutTest, AnOpenSessionThatGoesQuietIsDroppedAndTheRobotStopped) {
+  start();
+  TestClient c = TestClient::tcp(server_->port());
+  handshake(c);
+  c.send(command_payload(Cmd::Vel, 300));
+  ASSERT_TRUE(until([&] { return robot_.vel == 300; }, {&c}));
+  const int stops = robot_.stops;
+  wall_ += 2100ms;  // the watchdog time without a command
+  ASSERT_TRUE(until([&] { return c.eof; }, {&c}));
+  EXPECT_EQ(server_->stats().idle_drops, 1u);
+  EXPECT_GT(robot_.stops, stops);
+  EXPECT_FALSE(server_->client_open());
+  TestClient next = TestClient::tcp(server_->port());
+  handshake(next);
+}
+
+TEST_F(ArcosSessionTimeoutTest, AClientThatPulsesKeepsItsSession) {
+  start();
+  TestClient c = TestClient::tcp(server_->port());
+  handshake(c);
+  for (int i = 0; i < 6; ++i) {
+    wall_ += 1s;
+    const auto commands = server_->stats().commands;
+    c.send(command_payload(Cmd::Pulse));
+    ASSERT_TRUE(until([&] { return server_->stats().commands > commands; }, {&c}));
+  }
+  EXPECT_EQ(server_->stats().idle_drops, 0u);
+  EXPECT_TRUE(server_->client_open());
+  EXPECT_FALSE(c.eof);
+}
+
+TEST_F(ArcosSessionTimeoutTest, ARefusedClientDoesNotDisturbTheSession) {
+  start();
+  TestClient first = TestClient::tcp(server_->port());
+  handshake(first);
+  TestClient second = TestClient::tcp(server_->port());
+  ASSERT_TRUE(until([&] { return second.eof; }, {&second}));
+  EXPECT_EQ(server_->stats().refused_connections, 1u);
+  EXPECT_TRUE(server_->client_open());
+}
+
 }  // namespace
 }  // namespace pmesh::sim

@@ -6,10 +6,11 @@ target_link_libraries(pmesh_topic_samples PUBLIC pmesh_runtime GTest::gtest)
 
 pmesh_add_unit_test(idl_json_test
   SOURCES json_round_trip_test.cc json_errors_test.cc base64_test.cc field_list_test.cc
+          json_limits_test.cc
   LIBS pmesh_json pmesh_topic_samples)
 
 pmesh_add_unit_test(idl_qos_test
-  SOURCES qos_override_test.cc
+  SOURCES qos_override_test.cc qos_limits_test.cc
   LIBS pmesh_runtime)
 
 pmesh_add_unit_test(pmesh_topic_tool_test

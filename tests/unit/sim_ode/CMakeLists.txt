@@ -1,5 +1,5 @@
 pmesh_add_unit_test(sim_ode_core_test
-  SOURCES world_loader_test.cc geometry2d_test.cc velocity_controller_test.cc odometry_test.cc
+  SOURCES world_loader_test.cc world_limits_test.cc geometry2d_test.cc velocity_controller_test.cc odometry_test.cc
   LIBS pmesh_sim_core)
 pmesh_add_unit_test(sim_ode_simulation_test
   SOURCES simulation_test.cc
