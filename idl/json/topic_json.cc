@@ -36,6 +36,11 @@ nlohmann::ordered_json parse_json_text(std::string_view text) {
   }
   try {
     return nlohmann::ordered_json::parse(text.begin(), text.end());
+  } catch (const nlohmann::ordered_json::out_of_range& e) {
+    // A number too large for a double ("1e999999"): nlohmann throws this, not a parse_error.
+    std::string what = e.what();
+    if (what.size() > 160) what = what.substr(0, 157) + "...";
+    throw JsonError("malformed JSON: " + what);
   } catch (const nlohmann::ordered_json::parse_error& e) {
     // nlohmann's message says "at line L, column C" and quotes the last token read, which can
     // be a whole long string: keep the message short.

@@ -1,5 +1,6 @@
 #include "idl/runtime/matched_writers.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace pmesh {

@@ -15,9 +15,16 @@ bool Range::contains(double v) const {
 }
 
 std::string Range::describe() const {
-  std::string s = (min_open ? "(" : "[") + format_number(min) + ", " + format_number(max) +
-                  (max_open ? ")" : "]");
-  if (!unit.empty()) s += " " + std::string(unit);
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, wrongly) on "(" + std::string.
+  std::string s(1, min_open ? '(' : '[');
+  s += format_number(min);
+  s += ", ";
+  s += format_number(max);
+  s += max_open ? ')' : ']';
+  if (!unit.empty()) {
+    s += ' ';
+    s.append(unit);
+  }
   return s;
 }
 
@@ -31,7 +38,10 @@ std::string format_number(double value) {
 
 std::string range_error(double value, const Range& range) {
   if (range.contains(value)) return {};
-  return format_number(value) + " is not a finite number within " + range.describe();
+  std::string s = format_number(value);
+  s += " is not a finite number within ";
+  s += range.describe();
+  return s;
 }
 
 double check_number(std::string_view what, double value, const Range& range) {

@@ -6,6 +6,7 @@
 //   - pmesh-topic pub writes below the controller unless told --take-over.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <set>
 #include <thread>
 

@@ -5,6 +5,8 @@
 // the parser alone: CLI11 validates every given value before it honours --help.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <future>
 #include <regex>
 #include <sstream>

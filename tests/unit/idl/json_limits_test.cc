@@ -62,6 +62,11 @@ TEST(JsonLimits, AWrongTypeQuotesAShortDescription) {
   }
 }
 
+TEST(JsonLimits, ANumberTooLargeForADoubleIsAJsonError) {
+  // Found by the fuzzer: nlohmann reports it as out_of_range, which escaped as "failed".
+  EXPECT_THROW(parse_json_text(R"({"right_mps": -1e38446744073709551615})"), JsonError);
+}
+
 TEST(JsonLimits, ExcerptIsShortAndOnOneLine) {
   EXPECT_EQ(excerpt("ab\ncd", 0, 40), "ab cd");
   EXPECT_EQ(excerpt(std::string(100, 'z'), 0, 5), "zzzzz...");
