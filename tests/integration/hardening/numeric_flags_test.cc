@@ -67,7 +67,7 @@ double parse_bound(const std::string& text) {
 std::vector<NumericFlag> numeric_flags(const std::string& help) {
   static const std::regex option(R"(^\s+(?:-\w,)?(--[a-z0-9-]+)\s+(INT|UINT|FLOAT)\b(.*)$)");
   static const std::regex range(R"(within ([\[(])([-+0-9.e]+), ([-+0-9.e]+)([\])]))");
-  static const std::regex count(R"(^ x (\d+))");
+  static const std::regex count(R"( x (\d+)(\s|$))");
   std::vector<NumericFlag> flags;
   std::istringstream lines(help);
   for (std::string line; std::getline(lines, line);) {
