@@ -35,7 +35,7 @@ std::optional<nanoseconds> parse_duration(std::string_view key, std::string_view
       !(seconds <= kMaxQosSeconds)) {
     throw std::invalid_argument("QoS " + std::string(key) + ": '" +
                                 std::string(value.substr(0, 40)) +
-                                "' is not a number of seconds within (0, 86400] or 'none'");
+                                "' is not a positive number of seconds up to 86400 (a day), or 'none'");
   }
   return nanoseconds(static_cast<int64_t>(seconds * 1e9));
 }

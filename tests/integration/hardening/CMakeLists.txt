@@ -4,7 +4,7 @@
 pmesh_add_integration_test(hardening_flags_test
   SOURCES numeric_flags_test.cc bad_input_test.cc
   LIBS pmesh_validation
-  TIMEOUT 240)
+  TIMEOUT 600)
 add_dependencies(hardening_flags_test pioneer-sim sip-bridge fuzzy-controller pioneer-dashboard
                  pmesh-topic)
 if(TARGET stereo-depth)

@@ -114,6 +114,8 @@ TEST(NumericFlags, EveryProgramsFlagsRefuseWhatIsOutsideTheirRange) {
     const auto flags = numeric_flags(help.out);
     EXPECT_FALSE(flags.empty()) << p.name;
     for (const NumericFlag& f : flags) {
+      // The common flags are the same code in every program: checked once, in pmesh-topic.
+      if (f.name == "--domain" && (p.name != "pmesh-topic" || !p.before.empty())) continue;
       for (const auto& [text, number] : values) {
         const bool accept = f.range && f.range->contains(number);
         cases.push_back({&p, f, text, accept});

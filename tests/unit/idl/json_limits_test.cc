@@ -46,7 +46,10 @@ TEST(JsonLimits, MalformedJsonQuotesAShortExcerpt) {
 }
 
 TEST(JsonLimits, AWrongTypeQuotesAShortDescription) {
-  const auto j = parse_json_text(R"({"left_mps": [)" + std::string(10000, '1') + "]}");
+  std::string many;
+  for (int i = 0; i < 5000; ++i)
+    many += i == 0 ? "1" : ", 1";
+  const auto j = parse_json_text(R"({"left_mps": [)" + many + "]}");
   try {
     (void)sample_from_json<pmesh_WheelCommand>(j);
     FAIL() << "decoded";
