@@ -9,6 +9,7 @@
 #   pmesh_security a DDS Security set's files and Cyclone's <Security> section (no DDS)
 #   pmesh_service  the service skeleton: common flags, heartbeat, logging, the Executor (readers
 #                  on the service loop)
+#   pmesh_validation  checked numbers (finite, in range) and bounded file reads, no DDS
 #   pmesh_json     every topic type to and from JSON, and the registry of topics by name
 #   pmesh-topic    the mesh's topic tool (list, echo, hz, pub)
 
@@ -37,6 +38,7 @@ add_library(pmesh_runtime
   runtime/dds_error.cc
   runtime/discovery.cc
   runtime/endpoint_status.cc
+  runtime/matched_writers.cc
   runtime/participant.cc
   runtime/qos_profile.cc)
 target_include_directories(pmesh_runtime PRIVATE ${PMESH_GENERATED_DIR})
@@ -70,8 +72,8 @@ add_library(pmesh_service
   service/heartbeat.cc
   service/logging.cc
   service/service_context.cc)
-target_link_libraries(pmesh_service PUBLIC pmesh_runtime pmesh_service_loop CLI11::CLI11
-                                           spdlog::spdlog)
+target_link_libraries(pmesh_service PUBLIC pmesh_runtime pmesh_service_loop pmesh_validation
+                                           CLI11::CLI11 spdlog::spdlog)
 target_include_directories(pmesh_service PRIVATE ${PMESH_GENERATED_DIR})
 pmesh_export_headers(pmesh_service HEADERS service/executor.h)
 

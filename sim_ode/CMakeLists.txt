@@ -16,13 +16,14 @@ add_library(pmesh_sim_core
   position_controller.cc
   simulation.cc
   sonar_ring.cc
+  start_pose_check.cc
   trajectory_plotter.cc
   trajectory_recorder.cc
   truth_monitor.cc
   velocity_controller.cc
   world.cc
   world_loader.cc)
-target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE pmesh_arcos PRIVATE yaml-cpp::yaml-cpp ${OpenCV_LIBS})
+target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE pmesh_arcos pmesh_validation PRIVATE yaml-cpp::yaml-cpp ${OpenCV_LIBS})
 pmesh_export_headers(pmesh_sim_core HEADERS robot_port.h world_spec.h CORE)
 
 # The DDS adapter for the truth: the only part of the simulator that knows about DDS.

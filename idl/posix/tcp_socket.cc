@@ -55,6 +55,17 @@ UniqueFd accept_client(int listener) {
   return fd;
 }
 
+std::string peer_name(int fd) {
+  sockaddr_in addr{};
+  socklen_t len = sizeof addr;
+  if (::getpeername(fd, reinterpret_cast<sockaddr*>(&addr), &len) != 0 ||
+      addr.sin_family != AF_INET)
+    return "?";
+  char host[INET_ADDRSTRLEN] = "?";
+  ::inet_ntop(AF_INET, &addr.sin_addr, host, sizeof host);
+  return std::string(host) + ":" + std::to_string(ntohs(addr.sin_port));
+}
+
 UniqueFd connect_tcp(const std::string& host, uint16_t port, std::chrono::milliseconds timeout,
                      const std::string& what, std::string& error) {
   addrinfo hints{};

@@ -16,6 +16,8 @@ UniqueFd open_listener(const std::string& address, uint16_t port, const std::str
 uint16_t bound_port(int fd);
 // A pending connection, non-blocking, TCP_NODELAY; an invalid fd when there is none.
 UniqueFd accept_client(int listener);
+// "127.0.0.1:50123" for a connected IPv4 socket, "?" when unknown.
+std::string peer_name(int fd);
 
 // Connects to host:port within `timeout`; the socket is non-blocking and TCP_NODELAY (commands
 // are a few bytes each, Nagle would hold them back). On failure an invalid fd and `error` says

@@ -10,8 +10,9 @@ add_library(pmesh_fuzzy_core STATIC
   controller_core.cc
   scan_watchdog.cc
   evaluation_report.cc
+  internal/fll_checks.cc
   internal/fll_diagnostics.cc)
-target_link_libraries(pmesh_fuzzy_core PUBLIC PkgConfig::FUZZYLITE)
+target_link_libraries(pmesh_fuzzy_core PUBLIC PkgConfig::FUZZYLITE pmesh_validation)
 pmesh_export_headers(pmesh_fuzzy_core HEADERS sensor_snapshot.h CORE)
 
 add_library(pmesh_fuzzy_service STATIC controller_service.cc)
@@ -19,6 +20,6 @@ target_link_libraries(pmesh_fuzzy_service PUBLIC pmesh_fuzzy_core pmesh_service)
 pmesh_export_headers(pmesh_fuzzy_service)
 
 add_executable(fuzzy-controller main.cc)
-target_link_libraries(fuzzy-controller PRIVATE pmesh_fuzzy_service)
+target_link_libraries(fuzzy-controller PRIVATE pmesh_fuzzy_service pmesh_validation)
 pmesh_export_headers(fuzzy-controller)
 pmesh_install_programs(fuzzy-controller)

@@ -6,6 +6,7 @@
 add_library(pmesh_sip_bridge_core STATIC
   bridge_core.cc
   command_gate.cc
+  command_ownership.cc
   odometry.cc
   serial_link.cc
   session.cc

@@ -5,9 +5,11 @@
 #include <vector>
 
 #include "idl/runtime/clock.h"
+#include "idl/runtime/matched_writers.h"
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
 #include "idl/service/executor.h"
+#include "services/sip_bridge/command_ownership.h"
 #include "services/sip_bridge/idl_conversion.h"
 #include "services/sip_bridge/serial_link.h"
 #include "services/sip_bridge/tcp_link.h"
@@ -73,10 +75,14 @@ class SipBridge::Impl {
                   core_.tick(now, now_ns());
                   after_event();
                 });
-    executor_.add_reader(commands_, [this](const pmesh_WheelCommand& c, const dds_sample_info_t&) {
-      core_.command(from_idl(c), std::chrono::steady_clock::now(), now_ns());
-      after_event();
-    });
+    executor_.add_reader(commands_,
+                         [this](const pmesh_WheelCommand& c, const dds_sample_info_t& info) {
+                           note_owner(info.publication_handle);
+                           core_.command(from_idl(c), std::chrono::steady_clock::now(), now_ns());
+                           after_event();
+                         });
+    // Once a second: who could drive, and whether two of them tie at the top strength.
+    loop.add_periodic(std::chrono::seconds(1), [this](EventLoop::TimePoint) { check_writers(); });
     spdlog::info("sip-bridge: robot link {}, command timeout {} ms, command lifespan {} ms",
                  link_->describe(), core_.gate().config().timeout.count() / 1000000,
                  core_.gate().config().lifespan.count() / 1000000);
@@ -111,11 +117,31 @@ class SipBridge::Impl {
     spdlog::info("link {}: {}", link_->describe(), to_string(status));
   }
 
+  // Exclusive ownership has DDS deliver one writer's commands at a time; a new one is logged.
+  void note_owner(uint64_t writer) {
+    if (!ownership_.on_command(writer)) return;
+    if (ownership_.owner_changes() == 0) {
+      spdlog::info("WheelCommand from {}", ownership_.describe(writer));
+    } else {
+      spdlog::warn("WheelCommand owner changed to {} ({} change{} so far)",
+                   ownership_.describe(writer), ownership_.owner_changes(),
+                   ownership_.owner_changes() == 1 ? "" : "s");
+    }
+  }
+
+  void check_writers() {
+    std::vector<WriterInfo> writers;
+    for (const MatchedWriter& w : matched_writers(commands_.handle()))
+      writers.push_back({w.handle, w.guid, w.strength});
+    if (const auto warning = ownership_.on_writers(writers)) spdlog::warn("{}", *warning);
+  }
+
   std::unique_ptr<ByteLink> link_;
   std::function<void(LinkStatus, const std::string&)> on_link_;
   DdsSink sink_;
   Reader<pmesh_WheelCommand> commands_;
   BridgeCore core_;
+  CommandOwnership ownership_;
   LinkStatus reported_ = LinkStatus::Disconnected;
   EventLoop::TimerId timer_ = 0;
   Executor executor_;  // last: its listeners go first

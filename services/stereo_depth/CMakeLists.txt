@@ -22,7 +22,7 @@ add_library(pmesh_stereo STATIC
   synthetic_scene.cc
   triangulator.cc
   window_matcher.cc)
-target_link_libraries(pmesh_stereo PUBLIC ${OpenCV_LIBS})
+target_link_libraries(pmesh_stereo PUBLIC ${OpenCV_LIBS} pmesh_validation)
 pmesh_export_headers(pmesh_stereo CORE)
 # The matcher's inner loop wants full optimisation even in other build types; portable flags only.
 # -fno-math-errno lets sqrt vectorise; it changes nothing else (the library never reads errno).
@@ -39,11 +39,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
 endif()
 
 add_executable(stereo-calibrate stereo_calibrate_main.cc)
-target_link_libraries(stereo-calibrate PRIVATE pmesh_stereo CLI11::CLI11)
+target_link_libraries(stereo-calibrate PRIVATE pmesh_stereo pmesh_validation CLI11::CLI11)
 pmesh_export_headers(stereo-calibrate)
 
 add_executable(stereo-accuracy stereo_accuracy_main.cc)
-target_link_libraries(stereo-accuracy PRIVATE pmesh_stereo CLI11::CLI11)
+target_link_libraries(stereo-accuracy PRIVATE pmesh_stereo pmesh_validation CLI11::CLI11)
 pmesh_export_headers(stereo-accuracy)
 pmesh_install_programs(stereo-calibrate stereo-accuracy)
 
@@ -52,7 +52,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stereo_depth_main.cc)
   target_link_libraries(pmesh_stereo_service PUBLIC pmesh_stereo pmesh_service spdlog::spdlog)
   pmesh_export_headers(pmesh_stereo_service)
   add_executable(stereo-depth stereo_depth_main.cc)
-  target_link_libraries(stereo-depth PRIVATE pmesh_stereo_service CLI11::CLI11)
+  target_link_libraries(stereo-depth PRIVATE pmesh_stereo_service pmesh_validation CLI11::CLI11)
   pmesh_export_headers(stereo-depth)
   pmesh_install_programs(stereo-depth)
 endif()

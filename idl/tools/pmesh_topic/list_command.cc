@@ -6,6 +6,7 @@
 
 #include "idl/runtime/discovery.h"
 #include "idl/service/shutdown_signal.h"
+#include "idl/validation/cli_checks.h"
 
 namespace pmesh::topic_tool {
 
@@ -13,7 +14,7 @@ CLI::App* add_list_command(CLI::App& app, ListOptions& options) {
   auto* cmd = app.add_subcommand(
       "list", "List the topics discovered in the domain: type, writers, readers");
   cmd->add_option("--wait", options.wait_s, "Seconds to let discovery run before listing")
-      ->check(CLI::Range(0.0, 3600.0))
+      ->check(validation::checked(validation::Range::closed(0, 3600, "s")))
       ->capture_default_str();
   cmd->add_flag("-v,--verbose", options.verbose,
                 "Also list every endpoint with its reliability and durability");
