@@ -63,7 +63,7 @@ endif()
 add_library(pmesh_service_loop
   service/event_loop.cc
   service/shutdown_signal.cc)
-target_link_libraries(pmesh_service_loop PUBLIC Threads::Threads)
+target_link_libraries(pmesh_service_loop PUBLIC pmesh_posix Threads::Threads)
 pmesh_export_headers(pmesh_service_loop CORE)
 
 add_library(pmesh_service

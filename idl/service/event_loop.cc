@@ -16,19 +16,18 @@ void EventLoop::Notifier::notify() {
   loop_->wake();
 }
 
-EventLoop::EventLoop() {
-  event_fd_ = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
-  if (event_fd_ < 0) throw std::system_error(errno, std::generic_category(), "EventLoop: eventfd");
+EventLoop::EventLoop() : event_fd_(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)) {
+  if (!event_fd_.valid()) {
+    throw std::system_error(errno, std::generic_category(), "EventLoop: eventfd");
+  }
 }
 
-EventLoop::~EventLoop() {
-  ::close(event_fd_);
-}
+EventLoop::~EventLoop() = default;
 
 void EventLoop::wake() {
   const uint64_t one = 1;
   // A full counter (never in practice) still leaves the fd readable: the wake is not lost.
-  [[maybe_unused]] const auto n = ::write(event_fd_, &one, sizeof one);
+  [[maybe_unused]] const auto n = ::write(event_fd_.get(), &one, sizeof one);
 }
 
 EventLoop::Notifier EventLoop::add_notifier(std::function<void(TimePoint)> on_notified) {
@@ -99,7 +98,7 @@ bool EventLoop::spin_once(TimePoint until) {
   // What to wait on: the wake eventfd, the stop fd, the sources' current fds.
   std::vector<pollfd> polled;
   polled.reserve(2 + fds_.size());
-  polled.push_back({event_fd_, POLLIN, 0});
+  polled.push_back({event_fd_.get(), POLLIN, 0});
   polled.push_back({stop_fd_, POLLIN, 0});  // a negative fd is ignored by poll
   std::vector<int> source_fd(fds_.size(), -1);
   for (std::size_t i = 0; i < fds_.size(); ++i) {
@@ -127,7 +126,7 @@ bool EventLoop::spin_once(TimePoint until) {
 
   if (n > 0 && (polled[0].revents & POLLIN)) {
     uint64_t count = 0;
-    [[maybe_unused]] const auto r = ::read(event_fd_, &count, sizeof count);
+    [[maybe_unused]] const auto r = ::read(event_fd_.get(), &count, sizeof count);
   }
   if (n > 0 && polled[1].revents != 0) stopped_.store(true);
   if (stopped()) return false;

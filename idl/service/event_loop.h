@@ -20,6 +20,8 @@
 #include <functional>
 #include <vector>
 
+#include "idl/posix/unique_fd.h"
+
 namespace pmesh {
 
 class EventLoop {
@@ -89,7 +91,7 @@ class EventLoop {
   TimePoint next_timer() const;
   void run_due_timers(TimePoint now);
 
-  int event_fd_ = -1;
+  posix::UniqueFd event_fd_;
   int stop_fd_ = -1;
   std::atomic<bool> stopped_{false};
   std::vector<std::function<void(TimePoint)>> notified_callbacks_;
