@@ -80,7 +80,7 @@ SceneRenderer::SceneRenderer(const WorldSpec& world, RenderOptions options) : op
       p.face_shade[f] = shade_of(normals[f], light_);
     p.seed = name_seed(b.name, index++);
     p.texture = b.is_wall
-                    ? internal::TextureScale{1 / 0.22f, 1 / 0.10f, 1 / 0.04f, 1 / 0.03f, 0.6f}
+                    ? internal::TextureScale{1 / 0.16f, 1 / 0.08f, 1 / 0.035f, 1 / 0.025f, 0.55f}
                     : internal::TextureScale{1 / 0.12f, 1 / 0.07f, 1 / 0.035f, 1 / 0.025f, 0.55f};
     prims_.push_back(p);
   }

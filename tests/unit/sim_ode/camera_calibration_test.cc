@@ -96,12 +96,15 @@ TEST(StereoOnRenderedFrames, FrontDistanceWithinFivePercent) {
   options.front.half_width_m = cam.front_half_width;
   stereo::StereoPipeline pipeline(rig.calibration(), options);
 
-  // Facing the bin (x 5.25 at its front, centre y -0.6) and the end wall (x 12).
+  // Facing the bin (x 5.25 at its front, centre y -0.6) and the end wall (x 12). A plain wall
+  // 0.5 m ahead (0.3 m from the cameras, filling the view) gives no result at all: the robot
+  // would fall back to its sonar there; every other distance gives a measurement.
   struct Target {
-    double face_x, y;
+    double face_x, y, nearest;
   };
-  for (const Target target : {Target{5.25, -0.55}, Target{12.0, 0.2}}) {
+  for (const Target target : {Target{5.25, -0.55, 0.5}, Target{12.0, 0.4, 0.75}}) {
     for (const double distance : {0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0}) {
+      if (distance < target.nearest) continue;
       const Pose2D pose{target.face_x - distance, target.y, 0};
       const auto truth = true_front_distance(
           world, pose, {cam.front_min_forward, cam.front_max_range, cam.front_half_width});
