@@ -201,6 +201,9 @@ int main(int argc, char** argv) {
               spdlog::error("StereoFrame {} not published: {}", images.index, e.what());
             }
           });
+      // Frames nobody receives are not rendered: a run without stereo-depth (or pmesh-topic)
+      // listening costs no camera time.
+      camera->set_demand([&] { return frames->writer().status().matched_readers > 0; });
       runner.set_after_slice([&](const pmesh::sim::Simulation& s) { camera->after_step(s); });
       spdlog::info("camera '{}': {}x{} {} at {:.1f} Hz simulated, baseline {:.3f} m", camera_key,
                    spec.camera.width, spec.camera.height, camera_encoding, spec.camera.rate_hz,

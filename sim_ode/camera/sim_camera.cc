@@ -30,6 +30,7 @@ void SimCamera::after_step(const Simulation& sim) {
   // The next exposure is one period later; a loop that fell far behind skips the missed ones.
   *next_exposure_ += period_;
   if (*next_exposure_ <= now) *next_exposure_ = now + period_;
+  if (wanted_ && !wanted_()) return;
 
   Job job{robot_frame_in_world(sim.robot()), next_index_++, sim.sim_seconds(),
           std::chrono::duration_cast<std::chrono::nanoseconds>(

@@ -47,6 +47,10 @@ class SimCamera {
 
   void after_step(const Simulation& sim);
 
+  // When set, an exposure that comes due while `wanted` says no is not rendered (nobody would
+  // receive it: pioneer-sim asks whether a StereoFrame reader is matched), and not counted.
+  void set_demand(std::function<bool()> wanted) { wanted_ = std::move(wanted); }
+
   // One pair rendered in the calling thread (tests, benchmarks, tools).
   void render_pair(const Pose3& robot_in_world, uint64_t index, cv::Mat& left,
                    cv::Mat& right) const;
@@ -70,6 +74,7 @@ class SimCamera {
   StereoRig rig_;
   SceneRenderer renderer_;
   Sink sink_;
+  std::function<bool()> wanted_;
   std::chrono::nanoseconds period_;
   std::optional<std::chrono::nanoseconds> next_exposure_;
   uint64_t next_index_ = 0;

@@ -56,8 +56,7 @@ std::vector<FrameCopy> collect_frames(Reader<pmesh_StereoFrame>& reader, testing
         [&](const pmesh_StereoFrame& f, const dds_sample_info_t& info) {
           if (!info.valid_data) return;
           frames.push_back({f.seq, f.stamp_ns, std::string(text_of(f.camera)), f.width, f.height,
-                            f.step, static_cast<int>(f.encoding), f.left._length,
-                            f.right._length});
+                            f.step, static_cast<int>(f.encoding), f.left._length, f.right._length});
         },
         100ms);
     if (!sim.running()) break;
@@ -121,7 +120,7 @@ TEST(PioneerSimCamera, Bgr8OnRequestAndNoFramesWithNoCamera) {
   Reader<pmesh_StereoFrame> reader(participant, {.qos = std::nullopt, .robot = robot});
   {
     testing::ChildProcess sim(
-        sim_args(robot, {"--speed", "2", "--duration", "2", "--camera-encoding", "bgr8"}));
+        sim_args(robot, {"--speed", "2", "--duration", "3", "--camera-encoding", "bgr8"}));
     const std::vector<FrameCopy> frames = collect_frames(reader, sim, 60s);
     ASSERT_TRUE(sim.wait(30s).has_value());
     ASSERT_GE(frames.size(), 5u) << sim.stderr_text();
@@ -149,15 +148,15 @@ TEST(PioneerSimCamera, WritesTheTrueCalibrationAndChessboardsWithoutSimulating) 
   EXPECT_EQ(c.image_size, cv::Size(640, 480));
   EXPECT_NEAR(c.baseline_m(), 0.1215, 0.002);
 
-  const auto boards = testing::run_program({testing::program("pioneer-sim"), "--render-chessboards",
-                                            "3", "--out", dir + "/boards"},
-                                           120s);
+  const auto boards = testing::run_program(
+      {testing::program("pioneer-sim"), "--render-chessboards", "3", "--out", dir + "/boards"},
+      120s);
   ASSERT_EQ(boards.exit_code, 0) << boards.err;
   for (const char* name : {"left_00.png", "right_02.png", "pairs.xml", "true_calibration.yml"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/boards/" + name)) << name;
 
-  const auto bad = testing::run_program(
-      {testing::program("pioneer-sim"), "--render-chessboards", "3"}, 60s);
+  const auto bad =
+      testing::run_program({testing::program("pioneer-sim"), "--render-chessboards", "3"}, 60s);
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.err.find("--out"), std::string::npos) << bad.err;
 }

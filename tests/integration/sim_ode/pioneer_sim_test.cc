@@ -45,7 +45,8 @@ std::vector<std::string> sim_args(const std::string& robot, std::vector<std::str
                                 "0",
                                 "--headless",
                                 "--seed",
-                                "3"};
+                                "3",
+                                "--no-camera"};  // the camera has its own test
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }

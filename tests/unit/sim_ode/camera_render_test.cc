@@ -11,9 +11,11 @@
 #include <numbers>
 #include <vector>
 
+#include "sim_ode/camera/robot_body_pose.h"
 #include "sim_ode/camera/scene_renderer.h"
 #include "sim_ode/camera/stereo_rig.h"
 #include "sim_ode/front_distance_truth.h"
+#include "sim_ode/simulation.h"
 #include "sim_ode/world_loader.h"
 
 namespace pmesh::sim {
@@ -104,6 +106,26 @@ TEST(StereoRigModel, CamerasSitWhereTheSpecSays) {
               std::hypot(0.12 + spec.right_offset[0], spec.right_offset[1], spec.right_offset[2]),
               1e-12);
   EXPECT_NEAR(c.baseline_m(), cv::norm(c.T), 1e-9);
+}
+
+// The camera rides on the chassis' true 3D pose: on the floor at the start pose, level.
+TEST(StereoRigModel, RidesOnTheRobotsTrueBodyPose) {
+  const WorldSpec world = load_world_file(PMESH_SOURCE_DIR "/sim_ode/worlds/corridor.yaml");
+  Simulation sim(world);
+  sim.run_for(0.5);
+  const Pose3 robot = robot_frame_in_world(sim.robot());
+  EXPECT_NEAR(robot.t[0], 0.7, 0.01);
+  EXPECT_NEAR(robot.t[1], 0.0, 0.01);
+  EXPECT_NEAR(robot.t[2], 0.0, 0.01);
+  EXPECT_NEAR(robot.R[8], 1.0, 1e-3);  // z stays up
+  const StereoRig rig(world.camera);
+  const Vec3 camera = (robot * rig.left().in_robot()).t;
+  EXPECT_NEAR(camera[2], 0.45, 0.01);
+  EXPECT_NEAR(camera[0], 0.9, 0.01);
+  // Pitched forward by 10 degrees about the robot's y axis, the optical axis dips 10 more.
+  const Pose3 tilted = robot * Pose3::rotation({0, 1, 0}, 10 * kDeg);
+  const Vec3 axis = (tilted * rig.left().in_robot()).rotate({0, 0, 1});
+  EXPECT_NEAR(std::asin(-axis[2]), world.camera.pitch + 10 * kDeg, 1e-3);
 }
 
 // A wall square to the cameras (rig pitch 0) at a known distance, rendered and rectified with the
