@@ -180,6 +180,7 @@ void visit_fields(V& v, pmesh_StereoObstacle& s) {
   v.field("matched_points", s.matched_points);
   v.field("processing_time_s", s.processing_time_s);
   v.sequence("points", s.points, 512);
+  v.field("too_near", s.too_near);
 }
 
 template <class V>

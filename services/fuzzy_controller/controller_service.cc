@@ -36,7 +36,7 @@ SonarSnapshot snapshot_of(const pmesh_SonarScan& scan) {
 }
 
 StereoSnapshot snapshot_of(const pmesh_StereoObstacle& o) {
-  return {o.seq, o.stamp_ns, o.obstacle, o.front_distance_m};
+  return {o.seq, o.stamp_ns, o.obstacle, o.front_distance_m, o.too_near};
 }
 
 pmesh_InputSource source_of(Source s) {

@@ -65,6 +65,15 @@ FusedInputs InputFusion::fuse(const SonarSnapshot& sonar,
   const double d = stereo->front_distance_m;
   if (!(age_s <= config_.stereo_max_age_s)) {
     std::snprintf(note, sizeof note, "stereo stale (%.2f s old)", age_s);
+  } else if (stereo->too_near) {
+    // Nearer than the camera measures: near, whatever the distance field says.
+    const bool sonar_nearer =
+        front_sonar.source == Source::Sonar && front_sonar.value_m < config_.stereo_blind_zone_m;
+    out.front =
+        sonar_nearer ? front_sonar : FusedInput{clamp(config_.stereo_blind_zone_m), Source::Stereo};
+    if (!sonar_nearer) out.stereo_seq = stereo->seq;
+    out.note = "stereo: obstacle too near to measure";
+    return out;
   } else if (!stereo->obstacle) {
     std::snprintf(note, sizeof note, "stereo sees nothing in range");
   } else if (!std::isfinite(d) || d > config_.stereo_max_range_m) {

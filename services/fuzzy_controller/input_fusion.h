@@ -15,7 +15,9 @@
 //                 side inputs and the emergency stop. 0 turns the filter off: the plain minimum.)
 //                 Fresh forward readings with no echo in the path mean the front is clear. Stereo
 //                 that is stale, reports nothing in range, or whose obstacle may be hidden in its
-//                 blind zone never feeds the front: the sonars do.
+//                 blind zone never feeds the front: the sonars do. A fresh stereo result that
+//                 is "too near to measure" makes the front near: the smaller of the camera's
+//                 blind zone and the forward sonars' minimum.
 // A sonar reading counts when its age is at most max_reading_age_s; a reading without echo is the
 // scan's max range. Every value is clamped to the universe [0, universe_max_m]. An input with no
 // usable reading has source NONE (the safety policy then stops the robot).

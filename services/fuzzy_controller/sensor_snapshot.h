@@ -31,6 +31,7 @@ struct StereoSnapshot {
   int64_t stamp_ns = 0;   // exposure time of the frame the result is for
   bool obstacle = false;  // false: nothing in range ahead
   double front_distance_m = 0;
+  bool too_near = false;  // something nearer than the camera can measure (distance unknown)
 };
 
 }  // namespace pmesh::fuzzy

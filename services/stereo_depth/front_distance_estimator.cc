@@ -43,6 +43,51 @@ void FrontDistanceEstimator::sort_nearest_first() {
   candidates_.swap(sorted_);
 }
 
+bool FrontDistanceEstimator::in_roi(float x, float y, cv::Size size) const {
+  return x >= static_cast<float>(region_.roi_left * size.width) &&
+         x < static_cast<float>(region_.roi_right * size.width) &&
+         y >= static_cast<float>(region_.roi_top * size.height) &&
+         y < static_cast<float>(region_.roi_bottom * size.height);
+}
+
+bool FrontDistanceEstimator::in_box(const cv::Point3f& p) const {
+  return p.x >= region_.min_forward_m && p.x <= region_.max_forward_m &&
+         std::abs(p.y) <= region_.half_width_m && p.z >= region_.min_height_m &&
+         p.z <= region_.max_height_m;
+}
+
+void FrontDistanceEstimator::check_too_near(const std::vector<cv::Point>& pixels,
+                                            const std::vector<cv::Point>& contour,
+                                            float max_disparity, cv::Size image_size,
+                                            FrontDistance& front) const {
+  // Placed at the range's limit, a point is as far as it can be: a floor point beyond the limit
+  // comes out below the floor (excluded), one of an obstacle inside the box.
+  int count = 0;
+  for (const cv::Point& p : pixels) {
+    const float x = static_cast<float>(p.x), y = static_cast<float>(p.y);
+    if (!in_roi(x, y, image_size)) continue;
+    const cv::Point3f robot = triangulator_.robot_point(x, y, max_disparity);
+    // Its forward distance is an upper bound: only the near end of the box applies.
+    cv::Point3f at_box = robot;
+    at_box.x = std::max(at_box.x, static_cast<float>(region_.min_forward_m));
+    if (in_box(at_box)) ++count;
+  }
+  front.beyond_range = count;
+  if (count < region_.min_cluster) return;
+  int in_roi_count = 0;
+  for (const cv::Point& p : contour)
+    in_roi_count += in_roi(static_cast<float>(p.x), static_cast<float>(p.y), image_size) ? 1 : 0;
+  if (count < region_.too_near_share * in_roi_count) return;
+  front.too_near = true;
+  front.obstacle = true;
+  const cv::Point3f ahead =
+      triangulator_.robot_point(0.5f * static_cast<float>(image_size.width - 1),
+                                0.5f * static_cast<float>(image_size.height - 1), max_disparity);
+  front.distance_m = ahead.x;
+  front.disparity_px = max_disparity;
+  front.cluster_size = count;
+}
+
 FrontDistance FrontDistanceEstimator::estimate(const std::vector<Match>& matches,
                                                cv::Size image_size,
                                                std::vector<cv::Point3f>* points) {

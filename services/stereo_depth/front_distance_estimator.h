@@ -27,6 +27,10 @@ struct FrontRegion {
   int min_cluster = 12;
   double cluster_tolerance_px = 1.5;
   double cluster_tolerance_rel = 0.03;
+  // Too near to measure: at least min_cluster points and this share of the region's contour
+  // pixels must lie beyond the range (a few confident coarse matches beyond it happen by chance
+  // on any frame; a real obstacle that near fills much of the view).
+  double too_near_share = 0.05;
 };
 
 struct FrontDistance {
@@ -36,6 +40,12 @@ struct FrontDistance {
   float disparity_px = 0;  // median disparity of that cluster
   int cluster_size = 0;
   int candidates = 0;  // matched points inside the region
+  // Too near to measure: at least min_cluster contour points of the region have their best
+  // match at the largest disparity searched, so something is nearer than the range reaches.
+  // Then obstacle is set too, distance_m is the nearest distance measurable (an upper bound)
+  // and disparity_px the largest disparity searched.
+  bool too_near = false;
+  int beyond_range = 0;  // those points
 };
 
 class FrontDistanceEstimator {
@@ -45,6 +55,12 @@ class FrontDistanceEstimator {
   // `points`, when given, receives the robot-frame points inside the region, nearest first.
   FrontDistance estimate(const std::vector<Match>& matches, cv::Size image_size,
                          std::vector<cv::Point3f>* points = nullptr);
+
+  // Marks `front` too near when enough of `beyond` (contour pixels whose match lies at or beyond
+  // `max_disparity`, the range's limit) fall inside the region when placed at that disparity,
+  // out of the frame's `contour` pixels in the image ROI.
+  void check_too_near(const std::vector<cv::Point>& beyond, const std::vector<cv::Point>& contour,
+                      float max_disparity, cv::Size image_size, FrontDistance& front) const;
 
   const Triangulator& triangulator() const { return triangulator_; }
 
@@ -56,6 +72,8 @@ class FrontDistanceEstimator {
   FrontRegion region_;
   Triangulator triangulator_;
   void sort_nearest_first();
+  bool in_roi(float x, float y, cv::Size image_size) const;
+  bool in_box(const cv::Point3f& robot) const;
 
   std::vector<Candidate> candidates_;  // reused, like the rest
   std::vector<Candidate> sorted_;

@@ -52,7 +52,15 @@ int main(int argc, char** argv) {
                  "uniqueness margin, percent (0 off; default: the preset's, 100 in best)");
   app.add_option("--window", p.matcher.window, "matching window N (odd)")->capture_default_str();
   app.add_option("--min-disparity", p.matcher.min_disparity)->capture_default_str();
-  app.add_option("--max-disparity", p.matcher.max_disparity)->capture_default_str();
+  p.nearest_m = 0.4;
+  app.add_option(
+         "--nearest", p.nearest_m,
+         "nearest distance that matters (the camera's blind zone), m: the largest disparity "
+         "searched is f B / this; nearer obstacles are reported too near to measure "
+         "(0: use --max-disparity)")
+      ->capture_default_str();
+  app.add_option("--max-disparity", p.matcher.max_disparity, "with --nearest 0")
+      ->capture_default_str();
   app.add_option("--threshold", p.matcher.threshold, "minimum best cosine")->capture_default_str();
   app.add_option("--morph-shape", p.contours.element_shape, "0 rect, 1 cross, 2 ellipse")
       ->capture_default_str();

@@ -70,6 +70,7 @@ void fill_obstacle(const StereoResult& r, uint64_t frame_seq, int64_t stamp_ns,
   out.contour_points = static_cast<uint32_t>(r.stats.searched);
   out.matched_points = static_cast<uint32_t>(r.stats.matched);
   out.processing_time_s = static_cast<float>(processing_time_s);
+  out.too_near = r.front.too_near;
   points.clear();
   const std::size_t n = r.region_points.size();
   const std::size_t keep = std::min(n, max_points);
@@ -86,8 +87,10 @@ StereoDepthService::StereoDepthService(ServiceContext& context, StereoDepthConfi
       pipeline_(StereoCalibration::load(config_.calibration_path), config_.pipeline),
       writer_(context.participant()) {
   const StereoCalibration& c = pipeline_.calibration();
-  spdlog::info("calibration {}: {}x{}, f {:.1f} px, baseline {:.4f} m", config_.calibration_path,
-               c.image_size.width, c.image_size.height, c.focal_px(), c.baseline_m());
+  spdlog::info("calibration {}: {}x{}, f {:.1f} px, baseline {:.4f} m; disparities {}..{}",
+               config_.calibration_path, c.image_size.width, c.image_size.height, c.focal_px(),
+               c.baseline_m(), pipeline_.options().matcher.min_disparity,
+               pipeline_.options().matcher.max_disparity);
   config_.max_points = std::min<std::size_t>(config_.max_points, 512);
   config_.debug_every = std::max(config_.debug_every, 1);
 }
@@ -102,7 +105,12 @@ void StereoDepthService::handle(const cv::Mat& left, const cv::Mat& right, uint6
                   points_, out);
     writer_.write(out);
     ++frames_;
-    if (r.front.obstacle) {
+    if (r.front.too_near) {
+      spdlog::warn(
+          "frame {}: obstacle too near to measure (nearer than {:.3f} m: {} contour points at the "
+          "largest disparity, {:.0f} px, {:.1f} ms)",
+          frame_seq, r.front.distance_m, r.front.beyond_range, r.front.disparity_px, 1e3 * seconds);
+    } else if (r.front.obstacle) {
       spdlog::info(
           "frame {}: obstacle at {:.3f} m (disparity {:.1f} px, {} of {} contour points matched, "
           "{:.1f} ms)",

@@ -22,7 +22,19 @@ struct PipelineOptions {
   MatcherOptions matcher;
   FrontRegion front;
   CameraMount mount;
+  // > 0: the disparity range follows from the rig: the largest disparity searched is
+  // f B / nearest_m (rounded up), the disparity of the nearest distance that matters (the
+  // camera's blind zone), instead of matcher.max_disparity. Anything nearer is reported as too
+  // near to measure (FrontDistance::too_near), never as a distance.
+  double nearest_m = 0;
+  // Run one made-up frame through every stage at construction (see StereoPipeline::warm_up).
+  bool warm_up = true;
 };
+
+// The largest disparity of a rig for a nearest distance: ceil(f B / nearest_m), at least
+// min_disparity + 1 and at most half the image width. Throws std::invalid_argument for a
+// nearest distance that is not positive.
+int max_disparity_for(const StereoCalibration& calibration, double nearest_m, int min_disparity);
 
 // Seconds spent in each stage of the last frame.
 struct StageTimes {
@@ -50,11 +62,18 @@ class StereoPipeline {
   // Throws std::invalid_argument for inconsistent options.
   StereoPipeline(const StereoCalibration& calibration, PipelineOptions options);
 
+  // Runs one frame of the calibration's size through every stage, so that allocations and
+  // OpenCV's lazy initialisation happen now and not on the first real frame. Done by the
+  // constructor when options.warm_up is set; counted in warm_ups().
+  void warm_up();
+  int warm_ups() const { return warm_ups_; }
+
   // Processes one raw pair (CV_8UC1 or CV_8UC3 BGR, the calibration's size). Throws
   // std::invalid_argument naming the problem for bad input. The result lives until the next call.
   const StereoResult& process(const cv::Mat& left, const cv::Mat& right);
 
   const StereoCalibration& calibration() const { return calibration_; }
+  // The options in use (matcher.max_disparity as derived from nearest_m, when that is set).
   const PipelineOptions& options() const { return options_; }
 
  private:
@@ -65,6 +84,7 @@ class StereoPipeline {
   WindowMatcher matcher_;
   FrontDistanceEstimator front_;
   StereoResult result_;
+  int warm_ups_ = 0;
 };
 
 }  // namespace pmesh::stereo

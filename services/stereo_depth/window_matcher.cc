@@ -26,18 +26,28 @@ bool distinct(float best, float runner_up, float margin_percent) {
 }
 
 // The best of `count` scores outside the peak at k: the peak is k's neighbours and, beyond them,
-// the run over which the score keeps falling. -2 when nothing is left outside it.
-float runner_up(const float* s, int count, int k) {
+// the run over which the score keeps falling. -2 when nothing is left outside it. Overwrites the
+// peak's scores (scratch by then).
+float runner_up(float* s, int count, int k) {
   int a = k - 1, b = k + 1;
   while (a > 0 && s[a - 1] <= s[a])
     --a;
   while (b < count - 1 && s[b + 1] <= s[b])
     ++b;
+  for (int i = std::max(a, 0); i <= std::min(b, count - 1); ++i)
+    s[i] = -2;
+  // Eight running maxima side by side, as the argmax does: this loop vectorises.
+  float lanes[8] = {-2, -2, -2, -2, -2, -2, -2, -2};
+  int i = 0;
+  for (; i + 8 <= count; i += 8) {
+    for (int j = 0; j < 8; ++j)
+      lanes[j] = lanes[j] < s[i + j] ? s[i + j] : lanes[j];
+  }
   float r = -2;
-  for (int i = 0; i < a; ++i)
-    r = std::max(r, s[i]);
-  for (int i = b + 1; i < count; ++i)
-    r = std::max(r, s[i]);
+  for (; i < count; ++i)
+    r = r < s[i] ? s[i] : r;
+  for (const float l : lanes)
+    r = r < l ? l : r;
   return r;
 }
 
@@ -164,10 +174,10 @@ struct WindowMatcher::CoarseCache {
   // One entry per coarse pixel, everything a lookup needs in 8 bytes (one cache line touched);
   // more than one candidate per pixel lives in `more`.
   struct Entry {
-    uint32_t stamp = 0;  // the frame it was computed in; 0 never
-    int16_t best = 0;    // the best coarse disparity
-    uint8_t count = 0;   // candidates found (0: none, a flat window)
-    uint8_t unique = 1;  // the best passed the uniqueness test
+    uint32_t stamp = 0;       // the frame it was computed in; 0 never
+    int16_t best = 0;         // the best coarse disparity
+    uint8_t count = 0;        // candidates found (0: none, a flat window)
+    uint8_t flags = kUnique;  // kUnique, kConfident
   };
   int width = 0;
   int height = 0;
@@ -232,20 +242,21 @@ void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
   }
 }
 
-bool WindowMatcher::is_unique(const float* s, int count, int k) const {
+bool WindowMatcher::is_unique(float* s, int count, int k) const {
   if (options_.uniqueness <= 0) return true;
+  const float best = s[k];
   const float other = runner_up(s, count, k);
   if (other <= -2) return true;
-  return distinct(s[k], other, options_.uniqueness);
+  return distinct(best, other, options_.uniqueness);
 }
 
 void WindowMatcher::coarse_candidates(const Level& source, const Level& target, CoarseCache& cache,
                                       int x, int y, bool forward, const int*& candidates,
-                                      int& count, bool* unique) {
+                                      int& count, int* flags) {
   int* out = coarse_out_;
   candidates = out;
   count = 0;
-  if (unique != nullptr) *unique = true;
+  if (flags != nullptr) *flags = kUnique;
   const int xc = x / 2;
   const int yc = y / 2;
   const int h = source.h;
@@ -254,7 +265,7 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   CoarseCache::Entry& entry = cache.entries[idx];
   if (entry.stamp == frame_) {
     count = entry.count;
-    if (unique != nullptr) *unique = entry.unique != 0;
+    if (flags != nullptr) *flags = entry.flags;
     if (cache.slots == 1) {
       out[0] = entry.best;
     } else {
@@ -265,13 +276,14 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   }
   entry.stamp = frame_;
   entry.count = 0;
-  entry.unique = 1;
+  entry.flags = kUnique;
   internal::CandidateRun run;
   if (!source.window_at(xc, yc, run)) return;
   // Coarse disparity D stands for 2 D - 1 .. 2 D + 1 at full resolution, and the fine search
   // reaches fine_radius beyond: D = max / 2 covers the largest disparity.
   const int dlo = options_.min_disparity / 2;
-  const int dhi = options_.max_disparity / 2;
+  const int dhi =
+      options_.probe_beyond && forward ? options_.max_disparity : options_.max_disparity / 2;
   int jlo = forward ? xc - dhi : xc + dlo;
   int jhi = forward ? xc - dlo : xc + dhi;
   jlo = std::max(jlo, h);
@@ -283,14 +295,15 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   const int slots = cache.slots;
   if (slots == 1) {
     // The global maximum is the best local maximum: a plain argmax.
-    const int k = kernel_.best(run, dots_.data(), s).k;
-    const int j = jlo + k;
+    const internal::BestCandidate c = kernel_.best(run, dots_.data(), s);
+    const int j = jlo + c.k;
     out[0] = forward ? xc - j : j - xc;
     count = 1;
     entry.best = static_cast<int16_t>(out[0]);
     entry.count = 1;
-    entry.unique = is_unique(s, k_count, k) ? 1 : 0;
-    if (unique != nullptr) *unique = entry.unique != 0;
+    entry.flags = static_cast<uint8_t>((is_unique(s, k_count, c.k) ? kUnique : 0) |
+                                       (c.score >= options_.threshold ? kConfident : 0));
+    if (flags != nullptr) *flags = entry.flags;
     return;
   }
   // The best local maxima of the coarse scores.
@@ -322,23 +335,32 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   entry.count = static_cast<uint8_t>(n);
   if (n > 0) {
     const int k = (forward ? xc - out[0] : xc + out[0]) - jlo;
-    entry.unique = is_unique(s, k_count, k) ? 1 : 0;
+    const bool confident = best[0] >= options_.threshold;
+    entry.flags = static_cast<uint8_t>((is_unique(s, k_count, k) ? kUnique : 0) |
+                                       (confident ? kConfident : 0));
   }
-  if (unique != nullptr) *unique = entry.unique != 0;
+  if (flags != nullptr) *flags = entry.flags;
 }
 
 bool WindowMatcher::search(const Level& source, const Level& target, const Level* coarse_source,
                            const Level* coarse_target, CoarseCache* cache, int x, int y,
                            bool forward, float& disparity, int& integer_disparity, float& score,
-                           bool* unique) {
+                           bool* unique, bool* beyond) {
   const int h = source.h;
   score = -2;
   const int* coarse = nullptr;
   int coarse_count = 0;
-  bool coarse_unique = true;
+  int coarse_flags = kUnique;
   if (coarse_source != nullptr) {
     coarse_candidates(*coarse_source, *coarse_target, *cache, x, y, forward, coarse, coarse_count,
-                      &coarse_unique);
+                      &coarse_flags);
+  }
+  const bool coarse_unique = (coarse_flags & kUnique) != 0;
+  if (beyond != nullptr && options_.probe_beyond && coarse_count > 0 &&
+      2 * coarse[0] - options_.fine_radius > options_.max_disparity) {
+    // The coarse level's best lies beyond the range, where the full level does not search.
+    *beyond = coarse_unique && (coarse_flags & kConfident) != 0;
+    return false;
   }
   internal::CandidateRun run;
   if (!source.window_at(x, y, run)) return false;
@@ -431,12 +453,14 @@ WindowMatcher::Outcome WindowMatcher::match_pixel(cv::Point p, Match& out) {
   }
   float d = 0, score = 0;
   int di = 0;
-  bool unique = true;
+  bool unique = true, beyond = false;
   if (!search(left, levels_[1], c2f ? &levels_[2] : nullptr, c2f ? &levels_[3] : nullptr,
-              &caches_[0], p.x, p.y, true, d, di, score, &unique)) {
+              &caches_[0], p.x, p.y, true, d, di, score, &unique, &beyond)) {
+    if (beyond) return Outcome::kAtRangeLimit;
     return score <= -2 ? Outcome::kFlat : Outcome::kBelowThreshold;
   }
   if (score < options_.threshold) return Outcome::kBelowThreshold;
+  if (options_.probe_beyond && di >= options_.max_disparity) return Outcome::kAtRangeLimit;
   if (!unique) return Outcome::kAmbiguous;
   if (options_.lr_check && c2f && !options_.lr_full_reverse) {
     // The reverse search at the coarse level only: its disparity, doubled, must agree with the
@@ -465,6 +489,7 @@ void WindowMatcher::match(const std::vector<cv::Point>& pixels, std::vector<Matc
                           MatchStats* stats) {
   if (levels_[0].pairs.empty()) throw std::logic_error("WindowMatcher::match before set_images");
   out.clear();
+  at_limit_.clear();
   MatchStats local;
   // A few pixels ahead is about the memory latency of the work for one pixel.
   constexpr std::size_t kLookahead = 4;
@@ -491,6 +516,10 @@ void WindowMatcher::match(const std::vector<cv::Point>& pixels, std::vector<Matc
         break;
       case Outcome::kAmbiguous:
         ++local.ambiguous;
+        break;
+      case Outcome::kAtRangeLimit:
+        ++local.at_range_limit;
+        at_limit_.push_back(p);
         break;
       case Outcome::kOutside:
         break;

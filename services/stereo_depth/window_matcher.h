@@ -54,6 +54,11 @@ struct MatcherOptions {
   // either side of it over which the cosine keeps falling), so a broad peak is not ambiguous,
   // two near-equal peaks a period apart are.
   float uniqueness = 0;
+  // Look beyond the range: a match at its largest disparity is reported in at_range_limit()
+  // instead of matched (the true one may lie beyond); with coarse_to_fine the coarse level also
+  // searches twice the range (to half the nearest distance), so that a pixel whose confident
+  // (threshold) and unique coarse match lies beyond the range is reported there too.
+  bool probe_beyond = false;
 };
 
 struct Match {
@@ -70,6 +75,7 @@ struct MatchStats {
   std::size_t below_threshold = 0;  // best cosine under the threshold
   std::size_t lr_rejected = 0;      // failed the left-right check
   std::size_t ambiguous = 0;        // failed the uniqueness test
+  std::size_t at_range_limit = 0;   // best at the largest disparity: may lie beyond the range
 };
 
 class WindowMatcher {
@@ -96,27 +102,45 @@ class WindowMatcher {
 
   const MatcherOptions& options() const { return options_; }
 
+  // With probe_beyond, the left pixels of the last match() whose best candidate was the largest
+  // disparity of the range or beyond it (above the threshold): the point is nearer than the
+  // range can measure. They are not matches (the disparity would be a guess).
+  const std::vector<cv::Point>& at_range_limit() const { return at_limit_; }
+
   // The kernel set in use ("baseline" or "avx2").
   std::string_view kernel() const { return kernel_.name; }
 
  private:
   struct Level;
   struct CoarseCache;
-  enum class Outcome { kMatched, kFlat, kBelowThreshold, kLrRejected, kAmbiguous, kOutside };
+  enum class Outcome {
+    kMatched,
+    kFlat,
+    kBelowThreshold,
+    kLrRejected,
+    kAmbiguous,
+    kAtRangeLimit,
+    kOutside
+  };
 
   Outcome match_pixel(cv::Point p, Match& out);
   void prefetch_pixel(cv::Point p) const;
   // Best disparity of the window at (x, y) of `source`, searched in `target` (forward: right
   // candidates at x - d; reverse: left candidates at x + d). Returns false for a flat window.
-  // `unique` (may be null) tells whether the best passed the uniqueness test at both levels.
+  // `unique` (may be null) tells whether the best passed the uniqueness test at both levels;
+  // `beyond` (may be null) whether the coarse level saw a confident, unique match beyond the
+  // range (probe_beyond; then it returns false).
   bool search(const Level& source, const Level& target, const Level* coarse_source,
               const Level* coarse_target, CoarseCache* cache, int x, int y, bool forward,
-              float& disparity, int& integer_disparity, float& score, bool* unique = nullptr);
-  // `unique` (may be null): whether the best coarse disparity passed the uniqueness test.
+              float& disparity, int& integer_disparity, float& score, bool* unique = nullptr,
+              bool* beyond = nullptr);
+  // `flags` (may be null): kUnique when the best coarse disparity passed the uniqueness test,
+  // kConfident when its cosine reached the threshold.
+  static constexpr int kUnique = 1, kConfident = 2;
   void coarse_candidates(const Level& source, const Level& target, CoarseCache& cache, int x, int y,
-                         bool forward, const int*& candidates, int& count, bool* unique = nullptr);
-  // The uniqueness test on the best `best` of `count` scores `s`, at position `k`.
-  bool is_unique(const float* s, int count, int k) const;
+                         bool forward, const int*& candidates, int& count, int* flags = nullptr);
+  // The uniqueness test on the best of `count` scores `s`, at position `k` (overwrites s).
+  bool is_unique(float* s, int count, int k) const;
 
   MatcherOptions options_;
   const internal::MatcherKernels& kernel_;
@@ -126,6 +150,7 @@ class WindowMatcher {
   int coarse_out_[16] = {};          // coarse_candidates' answer
   std::vector<float> scores_;        // scratch: one row of candidate scores
   std::vector<int32_t> dots_;        // scratch: one row of integer dot products
+  std::vector<cv::Point> at_limit_;
   uint32_t frame_ = 0;
 };
 

@@ -145,6 +145,7 @@ OwnedSample<pmesh_StereoObstacle> make_sample(const std::string& robot, uint32_t
   allocate_elements(s->points, 20);
   for (uint32_t i = 0; i < 20; ++i)
     s->points._buffer[i] = {v.f(), -v.f(), v.f()};
+  s->too_near = (salt & 1) != 0;
   return s;
 }
 
@@ -321,6 +322,7 @@ void expect_equal(const pmesh_StereoObstacle& a, const pmesh_StereoObstacle& b,
     EXPECT_EQ(a.points._buffer[i].y, b.points._buffer[i].y) << at;
     EXPECT_EQ(a.points._buffer[i].z, b.points._buffer[i].z) << at;
   }
+  EQ(too_near);
 }
 
 void expect_equal(const pmesh_ControllerTrace& a, const pmesh_ControllerTrace& b,
