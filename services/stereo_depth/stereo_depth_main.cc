@@ -86,7 +86,15 @@ int main(int argc, char** argv) {
   app.add_option("--min-disparity", p.matcher.min_disparity)
       ->check(checked(Range::closed(0, 1023)))
       ->capture_default_str();
-  app.add_option("--max-disparity", p.matcher.max_disparity)
+  p.nearest_m = 0.4;
+  app.add_option(
+         "--nearest", p.nearest_m,
+         "nearest distance that matters (the camera's blind zone), m: the largest disparity "
+         "searched is f B / this; nearer obstacles are reported too near to measure "
+         "(0: use --max-disparity)")
+      ->check(checked(Range::closed(0, 100, "m")))
+      ->capture_default_str();
+  app.add_option("--max-disparity", p.matcher.max_disparity, "with --nearest 0")
       ->check(checked(Range::closed(1, 1023)))
       ->capture_default_str();
   app.add_option("--threshold", p.matcher.threshold, "minimum best cosine")
