@@ -2,8 +2,13 @@
 #   mesh_runtime_bench           the measurement (p50/p99 counters and a summary table)
 #   mesh_runtime_bench --smoke   the short run CTest does (label bench)
 find_program(PMESH_DDSPERF ddsperf REQUIRED)
+# The ping-pong pair (ping_pong.h), shared with the other benchmarks that time round trips.
+add_library(pmesh_bench_ping_pong INTERFACE)
+target_include_directories(pmesh_bench_ping_pong INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pmesh_bench_ping_pong INTERFACE pmesh_runtime)
 add_executable(mesh_runtime_bench mesh_latency_bench.cc ddsperf_run.cc)
-target_link_libraries(mesh_runtime_bench PRIVATE pmesh_runtime pmesh_service pmesh_test_support benchmark::benchmark)
+target_link_libraries(mesh_runtime_bench PRIVATE pmesh_runtime pmesh_service pmesh_test_support
+                                                 pmesh_bench_ping_pong benchmark::benchmark)
 target_compile_definitions(mesh_runtime_bench PRIVATE PMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                       PMESH_DDSPERF="${PMESH_DDSPERF}")
 set_target_properties(mesh_runtime_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

@@ -4,7 +4,7 @@
 #   security_cost_bench --smoke   the short run CTest does (label bench)
 add_executable(security_cost_bench security_cost_bench.cc)
 target_link_libraries(security_cost_bench PRIVATE pmesh_runtime pmesh_service pmesh_test_support
-                                                  benchmark::benchmark)
+                                                  pmesh_bench_ping_pong benchmark::benchmark)
 target_compile_definitions(security_cost_bench PRIVATE PMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(security_cost_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 # Two DDS domains of its own (plain and secured), from the pool of cmake/PmeshTesting.cmake.
