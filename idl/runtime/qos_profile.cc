@@ -33,9 +33,9 @@ std::optional<nanoseconds> parse_duration(std::string_view key, std::string_view
   // before the setting meant anything.
   if (ec != std::errc() || end != value.data() + value.size() || !(seconds > 0) ||
       !(seconds <= kMaxQosSeconds)) {
-    throw std::invalid_argument("QoS " + std::string(key) + ": '" +
-                                std::string(value.substr(0, 40)) +
-                                "' is not a positive number of seconds up to 86400 (a day), or 'none'");
+    throw std::invalid_argument(
+        "QoS " + std::string(key) + ": '" + std::string(value.substr(0, 40)) +
+        "' is not a positive number of seconds up to 86400 (a day), or 'none'");
   }
   return nanoseconds(static_cast<int64_t>(seconds * 1e9));
 }
@@ -60,8 +60,8 @@ QosSettings default_qos(QosKind kind, nanoseconds nominal_period) {
       s.deadline = nominal_period * 5 / 2;
       // A command older than five periods must not move the robot: readers drop it.
       s.lifespan = nominal_period * 5;
-      // One writer drives at a time: the strongest live one (a writer that misses its deadline
-      // or goes away hands over to the next).
+      // One writer drives at a time: the strongest live one (a writer that goes away, or stops
+      // writing for its liveliness lease, see make_dds_qos, hands over to the next).
       s.exclusive_ownership = true;
       s.ownership_strength = kControllerStrength;
       break;
@@ -195,7 +195,16 @@ QosPtr make_dds_qos(const QosSettings& s) {
   // Readers and writers must agree on the kind to match; the strength only matters on writers.
   dds_qset_ownership(q.get(),
                      s.exclusive_ownership ? DDS_OWNERSHIP_EXCLUSIVE : DDS_OWNERSHIP_SHARED);
-  if (s.exclusive_ownership) dds_qset_ownership_strength(q.get(), s.ownership_strength);
+  if (s.exclusive_ownership) {
+    dds_qset_ownership_strength(q.get(), s.ownership_strength);
+    // Cyclone passes the ownership on when the owner goes away or loses its liveliness, not when
+    // it merely misses a deadline. So an exclusive writer's liveliness is asserted by writing
+    // (manual by topic) with a lease of the lifespan (else twice the deadline): a writer that
+    // stops writing without going away (a hung operator tool) hands the robot back that soon.
+    const auto lease = s.lifespan ? *s.lifespan : s.deadline ? *s.deadline * 2 : nanoseconds(0);
+    if (lease.count() > 0)
+      dds_qset_liveliness(q.get(), DDS_LIVELINESS_MANUAL_BY_TOPIC, lease.count());
+  }
   return q;
 }
 
