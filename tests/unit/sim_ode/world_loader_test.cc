@@ -105,7 +105,8 @@ TEST(WorldLoader, UnknownFieldIsAnError) {
 }
 
 TEST(WorldLoader, BadValuesAreErrors) {
-  EXPECT_EQ(error_of("boxes:\n  - {center: [0, 0], size: [1, -1, 1]}\n").field(), "boxes[0].size[1]");
+  EXPECT_EQ(error_of("boxes:\n  - {center: [0, 0], size: [1, -1, 1]}\n").field(),
+            "boxes[0].size[1]");
   EXPECT_EQ(error_of("walls:\n  - {from: [0, 0], to: [0, 0]}\n").field(), "walls[0].to");
   EXPECT_EQ(error_of("gravity: [0, 0]\n").field(), "gravity");
   EXPECT_EQ(error_of("boxes:\n  - {name: a, center: [0, 0], size: [1, 1, 1]}\n"
