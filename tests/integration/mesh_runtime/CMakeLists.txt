@@ -1,6 +1,6 @@
 pmesh_add_integration_test(mesh_runtime_test
-  SOURCES qos_behaviour_test.cc all_types_round_trip_test.cc
-  LIBS pmesh_runtime pmesh_json pmesh_topic_samples)
+  SOURCES qos_behaviour_test.cc all_types_round_trip_test.cc executor_test.cc
+  LIBS pmesh_runtime pmesh_service pmesh_json pmesh_topic_samples)
 add_dependencies(mesh_runtime_test pmesh-topic)
 
 # The leak check: a small workout of the runtime under valgrind. Leaks (definite, indirect,
