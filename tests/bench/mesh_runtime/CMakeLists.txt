@@ -4,7 +4,7 @@
 find_program(PMESH_DDSPERF ddsperf REQUIRED)
 # The ping-pong pair (ping_pong.h), shared with the other benchmarks that time round trips.
 add_library(pmesh_bench_ping_pong INTERFACE)
-target_include_directories(pmesh_bench_ping_pong INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(pmesh_bench_ping_pong INTERFACE pmesh_test_headers)
 target_link_libraries(pmesh_bench_ping_pong INTERFACE pmesh_runtime)
 add_executable(mesh_runtime_bench mesh_latency_bench.cc ddsperf_run.cc)
 target_link_libraries(mesh_runtime_bench PRIVATE pmesh_runtime pmesh_service pmesh_test_support
