@@ -112,15 +112,13 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (safety.emergency_sonars.empty()) {
     // An empty list would switch the emergency stop off.
-    std::fprintf(stderr, "fuzzy-controller: --emergency-sonars: give at least one sonar
-");
+    std::fprintf(stderr, "fuzzy-controller: --emergency-sonars: give at least one sonar\n");
     return 2;
   }
   try {
     rules = pmesh::resolve_data_file(rules, "rules", "--rules").string();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "fuzzy-controller: %s
-", e.what());
+    std::fprintf(stderr, "fuzzy-controller: %s\n", e.what());
     return 2;
   }
 
