@@ -75,6 +75,7 @@ function(pmesh_export_headers target)
     target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PMESH_INCLUDE_ROOT}/${target}>)
   endif()
   set_target_properties(${target} PROPERTIES PMESH_STAGED_HEADERS "${headers}")
+  set_property(GLOBAL APPEND PROPERTY PMESH_ALL_STAGED_HEADERS ${headers})
   if(ARG_CORE)
     set_property(GLOBAL APPEND PROPERTY PMESH_CORE_TARGETS ${target})
   endif()
@@ -116,9 +117,21 @@ function(_pmesh_link_closure target out)
   set(${out} ${seen} PARENT_SCOPE)
 endfunction()
 
-# Called once, after every module was added: no core links DDS; writes the list of core sources
-# and headers for the module_graph test, which checks that none of them includes DDS.
+# Called once, after every module was added: every header belongs to a target; no core links DDS;
+# writes the list of core sources and headers for the module_graph test, which checks that none
+# of them includes DDS.
 function(pmesh_check_module_graph)
+  # A header no target stages could be included by nobody: say so now, not as a missing include.
+  get_property(staged GLOBAL PROPERTY PMESH_ALL_STAGED_HEADERS)
+  file(GLOB_RECURSE all_headers ${PROJECT_SOURCE_DIR}/idl/*.h ${PROJECT_SOURCE_DIR}/services/*.h
+       ${PROJECT_SOURCE_DIR}/sim_ode/*.h ${PROJECT_SOURCE_DIR}/dashboard/*.h)
+  foreach(h ${all_headers})
+    if(NOT h MATCHES "/fuzz/" AND NOT h IN_LIST staged)
+      file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${h})
+      message(FATAL_ERROR "module graph: ${rel} belongs to no library; name it in its library's "
+                          "pmesh_export_headers(... HEADERS ...) (cmake/PmeshModules.cmake)")
+    endif()
+  endforeach()
   get_property(cores GLOBAL PROPERTY PMESH_CORE_TARGETS)
   set(forbidden CycloneDDS::ddsc ddsc pmesh_types pmesh_types_idl pmesh_runtime pmesh_service)
   set(files "")

@@ -24,7 +24,7 @@ add_library(pmesh_sim_core
   world.cc
   world_loader.cc)
 target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE pmesh_arcos pmesh_validation PRIVATE yaml-cpp::yaml-cpp ${OpenCV_LIBS})
-pmesh_export_headers(pmesh_sim_core HEADERS robot_port.h world_spec.h CORE)
+pmesh_export_headers(pmesh_sim_core HEADERS robot_port.h stereo_rig_spec.h world_spec.h CORE)
 
 # The DDS adapter for the truth: the only part of the simulator that knows about DDS.
 add_library(pmesh_sim_truth sim_truth_publisher.cc)
