@@ -39,14 +39,13 @@ struct SonarSample {
       : SonarSample(robot, front, seq, stamp_ns) {
     static constexpr std::array<float, 8> kRearHeadingDeg{-90, -130, -150, -170, 170, 150, 130, 90};
     for (int i = 0; i < 8; ++i) {
-      pmesh_SonarReading r{};
-      r.index = static_cast<uint8_t>(8 + i);
+      SonarReadingSample r;
+      r.index = 8 + i;
       r.range_m = rear[static_cast<std::size_t>(i)];
       r.echo = r.range_m < 5.0f;
       r.heading_rad = kRearHeadingDeg[static_cast<std::size_t>(i)] * 3.14159265f / 180.0f;
-      readings.push_back(r);
+      scan.readings.push_back(r);
     }
-    borrow_into(scan.readings, std::span(readings));
   }
 };
 
