@@ -39,6 +39,9 @@ class KinematicRobot : public sim::RobotPort {
   void set_max_velocity(double) override {}
   void set_max_rotational_velocity(double) override {}
   void set_rotational_accel(double) override {}
+  // Position commands: the bridge never sends them, so this robot ignores them.
+  void set_heading(double) override {}
+  void turn_by(double) override {}
   void stop() override {
     ++stops;
     left_mm_s = right_mm_s = 0;
