@@ -146,73 +146,62 @@ void check_unique_name(const Reader& item, const std::string& name, std::set<std
 }
 
 // The optional `camera:` section (sim_ode/README.md): every field optional, defaults in
-// StereoRigSpec.
+// StereoRigSpec, every number checked against its range like the rest of the file.
 void parse_camera(const Reader& cam, StereoRigSpec& rig) {
   cam.only_keys({"width", "height", "hfov_deg", "baseline", "mount", "distortion",
                  "right_misalignment", "noise", "rate_hz", "front_region"});
+  constexpr Range kPixels = Range::closed(16, 4096, "pixels");
   auto whole = [&](const char* key, int fallback) {
-    const double v = cam.number(key, fallback);
-    if (v != std::floor(v) || v < 16 || v > 4096)
+    const double v = cam.number(key, kPixels, fallback);
+    if (v != std::floor(v))
       cam.fail(cam.node()[key], key, "expected a whole number of pixels from 16 to 4096");
     return static_cast<int>(v);
   };
   rig.width = whole("width", rig.width);
   rig.height = whole("height", rig.height);
-  const double hfov_deg = cam.number("hfov_deg", rig.hfov / kDegToRad);
-  if (!(hfov_deg > 5 && hfov_deg < 150))
-    cam.fail(cam.node()["hfov_deg"], "hfov_deg", "expected degrees between 5 and 150");
-  rig.hfov = hfov_deg * kDegToRad;
-  rig.baseline = cam.positive("baseline", rig.baseline);
+  rig.hfov =
+      cam.number("hfov_deg", Range::closed(5, 150, "degrees"), rig.hfov / kDegToRad) * kDegToRad;
+  rig.baseline = cam.number("baseline", Range::above(0, 2, "m"), rig.baseline);
   if (cam.has("mount")) {
     Reader mount = cam.child("mount");
     mount.only_keys({"forward", "lateral", "height", "pitch_deg"});
-    rig.forward = mount.number("forward", rig.forward);
-    rig.lateral = mount.number("lateral", rig.lateral);
-    rig.height_above_floor = mount.positive("height", rig.height_above_floor);
-    const double pitch_deg = mount.number("pitch_deg", rig.pitch / kDegToRad);
-    if (!(std::abs(pitch_deg) < 60))
-      mount.fail(mount.node()["pitch_deg"], "pitch_deg", "expected degrees between -60 and 60");
-    rig.pitch = pitch_deg * kDegToRad;
+    rig.forward = mount.number("forward", Range::closed(-2, 2, "m"), rig.forward);
+    rig.lateral = mount.number("lateral", Range::closed(-2, 2, "m"), rig.lateral);
+    rig.height_above_floor =
+        mount.number("height", Range::above(0, 5, "m"), rig.height_above_floor);
+    rig.pitch =
+        mount.number("pitch_deg", Range::closed(-60, 60, "degrees"), rig.pitch / kDegToRad) *
+        kDegToRad;
   }
   if (cam.has("distortion")) {
-    const auto d = cam.numbers("distortion", 4, "[k1, k2, p1, p2]");
-    for (int i = 0; i < 4; ++i) {
-      if (std::abs(d[i]) > 1)
-        cam.fail(cam.node()["distortion"], "distortion", "every coefficient must be within +-1");
+    const auto d = cam.numbers("distortion", 4, "[k1, k2, p1, p2]", Range::closed(-1, 1));
+    for (int i = 0; i < 4; ++i)
       rig.distortion[i] = d[i];
-    }
   }
   if (cam.has("right_misalignment")) {
     Reader mis = cam.child("right_misalignment");
     mis.only_keys({"yaw_deg", "pitch_deg", "roll_deg", "offset"});
-    auto small_angle = [&](const char* key, double fallback) {
-      const double v = mis.number(key, fallback / kDegToRad);
-      if (!(std::abs(v) <= 5)) mis.fail(mis.node()[key], key, "expected degrees within +-5");
-      return v * kDegToRad;
-    };
-    rig.right_yaw = small_angle("yaw_deg", rig.right_yaw);
-    rig.right_pitch = small_angle("pitch_deg", rig.right_pitch);
-    rig.right_roll = small_angle("roll_deg", rig.right_roll);
+    constexpr Range kSmallAngle = Range::closed(-5, 5, "degrees");
+    rig.right_yaw = mis.number("yaw_deg", kSmallAngle, rig.right_yaw / kDegToRad) * kDegToRad;
+    rig.right_pitch = mis.number("pitch_deg", kSmallAngle, rig.right_pitch / kDegToRad) * kDegToRad;
+    rig.right_roll = mis.number("roll_deg", kSmallAngle, rig.right_roll / kDegToRad) * kDegToRad;
     if (mis.has("offset")) {
-      const auto o = mis.numbers("offset", 3, "[x, y, z] in metres (left camera frame)");
-      for (int i = 0; i < 3; ++i) {
-        if (std::abs(o[i]) > 0.05)
-          mis.fail(mis.node()["offset"], "offset", "every offset must be within +-0.05 m");
+      const auto o = mis.numbers("offset", 3, "[x, y, z] in metres (left camera frame)",
+                                 Range::closed(-0.05, 0.05, "m"));
+      for (int i = 0; i < 3; ++i)
         rig.right_offset[i] = o[i];
-      }
     }
   }
-  rig.noise_stddev = cam.number("noise", rig.noise_stddev);
-  if (!(rig.noise_stddev >= 0 && rig.noise_stddev <= 50))
-    cam.fail(cam.node()["noise"], "noise", "expected grey levels from 0 to 50");
-  rig.rate_hz = cam.positive("rate_hz", rig.rate_hz);
-  if (rig.rate_hz > 100) cam.fail(cam.node()["rate_hz"], "rate_hz", "at most 100 frames a second");
+  rig.noise_stddev = cam.number("noise", Range::closed(0, 50, "grey levels"), rig.noise_stddev);
+  rig.rate_hz = cam.number("rate_hz", Range::above(0, 100, "Hz"), rig.rate_hz);
   if (cam.has("front_region")) {
     Reader region = cam.child("front_region");
     region.only_keys({"min_forward", "max_range", "half_width"});
-    rig.front_min_forward = region.number("min_forward", rig.front_min_forward);
-    rig.front_max_range = region.positive("max_range", rig.front_max_range);
-    rig.front_half_width = region.positive("half_width", rig.front_half_width);
+    rig.front_min_forward =
+        region.number("min_forward", Range::closed(-5, 50, "m"), rig.front_min_forward);
+    rig.front_max_range = region.number("max_range", Range::above(0, 50, "m"), rig.front_max_range);
+    rig.front_half_width =
+        region.number("half_width", Range::above(0, 10, "m"), rig.front_half_width);
     if (!(rig.front_min_forward < rig.front_max_range))
       region.fail(region.node()["min_forward"], "min_forward", "must be less than max_range");
   }

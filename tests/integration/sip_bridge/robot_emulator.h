@@ -42,6 +42,7 @@ class KinematicRobot : public sim::RobotPort {
   // Position commands: the bridge never sends them, so this robot ignores them.
   void set_heading(double) override {}
   void turn_by(double) override {}
+  void move_distance(double) override {}
   void stop() override {
     ++stops;
     left_mm_s = right_mm_s = 0;

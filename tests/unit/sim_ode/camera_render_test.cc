@@ -76,7 +76,7 @@ TEST(CameraWorldFile, ErrorsNameLineAndField) {
     return std::string("no error");
   };
   EXPECT_EQ(message("name: a\ncamera:\n  baseline: wide\n"),
-            "w.yaml:3: camera.baseline: expected a number, got 'wide'");
+            "w.yaml:3: camera.baseline: expected a finite number within (0, 2] m, got 'wide'");
   EXPECT_EQ(message("camera:\n  mount: {height: 0.4, tilt: 3}\n"),
             "w.yaml:2: camera.mount.tilt: unknown field (expected one of: forward, lateral, "
             "height, pitch_deg)");
@@ -85,7 +85,8 @@ TEST(CameraWorldFile, ErrorsNameLineAndField) {
   EXPECT_EQ(message("camera:\n  width: 640.5\n"),
             "w.yaml:2: camera.width: expected a whole number of pixels from 16 to 4096");
   EXPECT_EQ(message("camera:\n  right_misalignment: {yaw_deg: 12}\n"),
-            "w.yaml:2: camera.right_misalignment.yaw_deg: expected degrees within +-5");
+            "w.yaml:2: camera.right_misalignment.yaw_deg: 12 is not a finite number within [-5, 5] "
+            "degrees");
 }
 
 TEST(StereoRigModel, CamerasSitWhereTheSpecSays) {
