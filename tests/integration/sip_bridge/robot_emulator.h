@@ -43,6 +43,8 @@ class KinematicRobot : public sim::RobotPort {
   void set_heading(double) override {}
   void turn_by(double) override {}
   void move_distance(double) override {}
+  sim::MotionSettings motion_settings() const override { return {}; }
+  void emergency_stop() override { stop(); }
   void stop() override {
     ++stops;
     left_mm_s = right_mm_s = 0;
