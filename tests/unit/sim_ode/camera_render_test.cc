@@ -8,11 +8,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <numbers>
 #include <vector>
 
 #include "sim_ode/camera/robot_body_pose.h"
 #include "sim_ode/camera/scene_renderer.h"
+#include "sim_ode/camera/sim_camera.h"
 #include "sim_ode/camera/stereo_rig.h"
 #include "sim_ode/front_distance_truth.h"
 #include "sim_ode/simulation.h"
@@ -126,6 +128,38 @@ TEST(StereoRigModel, RidesOnTheRobotsTrueBodyPose) {
   const Pose3 tilted = robot * Pose3::rotation({0, 1, 0}, 10 * kDeg);
   const Vec3 axis = (tilted * rig.left().in_robot()).rotate({0, 0, 1});
   EXPECT_NEAR(std::asin(-axis[2]), world.camera.pitch + 10 * kDeg, 1e-3);
+}
+
+// Exposures come at the rig's rate in simulated time, whatever the wall clock does: with
+// wait_when_busy every one is rendered and handed to the sink in order.
+TEST(SimCameraSchedule, ExposuresAtTheRateInSimulatedTime) {
+  WorldSpec world = load_world_file(PMESH_SOURCE_DIR "/sim_ode/worlds/corridor.yaml");
+  world.camera.width = 160;  // small images: this is about timing, not pictures
+  world.camera.height = 120;
+  world.camera.rate_hz = 20;
+  Simulation sim(world);
+  std::vector<StereoImages> got;
+  std::mutex mutex;
+  {
+    SimCamera camera(world, {PixelFormat::Mono8, 1, true}, [&](const StereoImages& images) {
+      std::lock_guard lock(mutex);
+      got.push_back(images);
+    });
+    while (sim.sim_seconds() < 1.0 - 1e-9) {
+      sim.run_for(0.01);  // the runner's slices
+      camera.after_step(sim);
+    }
+    EXPECT_EQ(camera.frames_dropped(), 0u);
+  }  // the destructor finishes the last frame
+  ASSERT_EQ(got.size(), 20u);
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].index, i);
+    EXPECT_NEAR(got[i].sim_time_s, 0.01 + 0.05 * static_cast<double>(i), 1e-9);
+    EXPECT_EQ(got[i].left.size(), cv::Size(160, 120));
+    if (i > 0) {
+      EXPECT_GE(got[i].stamp_ns, got[i - 1].stamp_ns);
+    }
+  }
 }
 
 // A wall square to the cameras (rig pitch 0) at a known distance, rendered and rectified with the
