@@ -177,22 +177,28 @@ fmt_duration() {
 # when a service started here is down (like systemctl is-active).
 cmd_status() {
   mesh_load
-  local beats known name pid since hb rc=0
+  local beats known name pid since hb rc=0 now checked
   declare -A pids=() ups=()
   known="$(svc_known)"
   # The processes first (that is the verdict), then a second or so of listening for heartbeats.
+  printf -v now '%(%s)T' -1
+  printf -v checked '%(%T)T.%s' -1 "${EPOCHREALTIME#*.}"
+  checked="${checked:0:12}"
   for name in $known; do
-    pid="$(svc_pid "$name")"
+    svc_pid_of "$name"
+    pid="$SVC_PID"
     pids[$name]="$pid" ups[$name]="-"
     if [[ -n "$pid" ]]; then
-      since="$(cat "$RUN_DIR/$name.since" 2>/dev/null || date +%s)"
-      ups[$name]="$(fmt_duration $(($(date +%s) - since)))"
+      since="$now"
+      [[ -f "$RUN_DIR/$name.since" ]] && read -r since <"$RUN_DIR/$name.since"
+      ups[$name]="$(fmt_duration $((now - since)))"
     else
       rc=3
     fi
   done
   beats="$(mesh_heartbeats)"
   say "run folder $RUN_DIR, profile ${MESH_PROFILE:-none}, domain $MESH_DOMAIN, robot '$MESH_ROBOT'"
+  say "processes checked at $checked, then heartbeats heard for ${PMESH_STATUS_WAIT:-1.5} s"
   printf '%-18s %-9s %-8s %-8s %-24s %s\n' SERVICE PROCESS PID UPTIME HEARTBEAT MESSAGE
   for name in $known; do
     pid="${pids[$name]}"

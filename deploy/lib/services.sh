@@ -48,19 +48,30 @@ mesh_common_flags() {
   return 0
 }
 
-# Prints the pid of a running service, or nothing. A pid file whose process is gone (or is now
-# another program) is stale: it is reported on stderr and removed.
-svc_pid() {
-  local name="$1" file="$RUN_DIR/$1.pid" pid
+# SVC_PID := the pid of a running service, or "". A pid file whose process is gone (or is now
+# another program) is stale: it is reported on stderr and removed. No forks: `status` runs it
+# for every service and should see a death within a heartbeat.
+svc_pid_of() {
+  local name="$1" file="$RUN_DIR/$1.pid" pid="" argv0=""
+  SVC_PID=""
   [[ -f "$file" ]] || return 0
-  pid="$(cat "$file" 2>/dev/null || true)"
-  if [[ "$pid" =~ ^[0-9]+$ ]] && kill -0 "$pid" 2>/dev/null &&
-    tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null | grep -q -- "$name"; then
-    echo "$pid"
-    return 0
+  read -r pid <"$file" 2>/dev/null || true
+  if [[ "$pid" =~ ^[0-9]+$ && -r "/proc/$pid/cmdline" ]]; then
+    IFS= read -r -d '' argv0 <"/proc/$pid/cmdline" 2>/dev/null || true
+    # setsid: the moment between fork and exec.
+    if [[ "${argv0##*/}" == "$name" || "${argv0##*/}" == setsid ]]; then
+      SVC_PID="$pid"
+      return 0
+    fi
   fi
   say "$name: not running any more (pid ${pid:-?} is gone): stale pid file removed" >&2
   rm -f "$file" "$RUN_DIR/$name.since"
+}
+
+# Prints the pid of a running service, or nothing (see svc_pid_of).
+svc_pid() {
+  svc_pid_of "$1"
+  [[ -z "$SVC_PID" ]] || echo "$SVC_PID"
 }
 
 # svc_start NAME [FLAGS...]: starts NAME with the mesh's common flags plus FLAGS, unless it runs.
@@ -99,18 +110,21 @@ svc_start() {
   say "started $name (pid $pid, log $log)$(svc_is_tty "$name" && echo '; see it with: pioneer-mesh attach')"
 }
 
+# The log since the last start's === line.
+this_start() { tac "$1" | sed '/^=== /q' | tac; }
+
 # Waits for the ready text (or half a second alive); on an early exit shows the log's tail.
 svc_wait_ready() {
   local name="$1" pid="$2" log="$3" text="${READY_TEXT[$1]:-}" i
   for i in $(seq 100); do
     if ((pid <= 0)) || ! kill -0 "$pid" 2>/dev/null; then
       say "$name exited at once; the end of $log:" >&2
-      tac "$log" | sed '/^=== /q' | tac | tail -n 15 | sed 's/^/  | /' >&2
+      this_start "$log" | tail -n 15 | sed 's/^/  | /' >&2
       rm -f "$RUN_DIR/$name.pid" "$RUN_DIR/$name.since"
       return 1
     fi
     if [[ -n "$text" ]]; then
-      tail -n 50 "$log" | grep -q -- "$text" && return 0
+      this_start "$log" | grep -q -- "$text" && return 0
     elif ((i >= 5)); then
       return 0
     fi

@@ -16,9 +16,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <regex>
 #include <string>
 
 #include "idl/runtime/reader.h"
@@ -118,6 +120,7 @@ class FaultSuite : public ::testing::Test {
     const int pid = mesh_.pid(service);
     EXPECT_GT(pid, 1) << service << " has no pid file";
     Kill k{service, Clock::now(), view_.total_sim(), nullptr};
+    killed_at_ = seconds_of_day_now();
     ::kill(pid, SIGKILL);
     k.status = mesh_.start({"status"});
     return k;
@@ -135,10 +138,27 @@ class FaultSuite : public ::testing::Test {
     EXPECT_NE(line.find(" down "), std::string::npos) << line;
     EXPECT_NE(line.find(" none"), std::string::npos) << "a heartbeat still seen: " << line;
     EXPECT_EQ(*code, 3) << out;
+    // When status looked at the processes (its "processes checked at HH:MM:SS.mmm" line).
+    double checked_after = -1;
+    static const std::regex checked("processes checked at ([0-9]+):([0-9]+):([0-9.]+)");
+    std::smatch m;
+    if (std::regex_search(out, m, checked))
+      checked_after = std::stod(m[1]) * 3600 + std::stod(m[2]) * 60 + std::stod(m[3]) - killed_at_;
     std::printf(
-        "  %s: SIGKILL; `status` (started at once) showed it down with no heartbeat, "
-        "done %.2f s after the kill\n",
-        k.service.c_str(), status_s);
+        "  %s: SIGKILL; `status` (started at once) saw it down %.2f s after the kill "
+        "(heartbeat period 1 s), no heartbeat either; done %.2f s after the kill\n",
+        k.service.c_str(), checked_after, status_s);
+  }
+
+  // Local time of day in seconds, as `date +%T.%3N` prints it.
+  static double seconds_of_day_now() {
+    const auto now = std::chrono::system_clock::now();
+    const std::time_t t = std::chrono::system_clock::to_time_t(now);
+    std::tm local{};
+    localtime_r(&t, &local);
+    const double frac =
+        std::chrono::duration<double>(now.time_since_epoch()).count() - static_cast<double>(t);
+    return local.tm_hour * 3600 + local.tm_min * 60 + local.tm_sec + frac;
   }
 
   void start(const std::string& service) {
@@ -161,6 +181,7 @@ class FaultSuite : public ::testing::Test {
   Reader<pmesh_RobotState> state_;
   Reader<pmesh_ControllerTrace> trace_;
   MeshView view_;
+  double killed_at_ = 0;
 };
 
 TEST_F(FaultSuite, EachServiceKilledAndRestartedInTheCorridorWithoutACollision) {
