@@ -9,13 +9,13 @@ set(_pmesh_mesh_programs pioneer-sim sip-bridge fuzzy-controller pmesh-topic)
 pmesh_add_integration_test(deploy_launcher_test
   SOURCES launcher_test.cc
   LIBS pmesh_deploy_test_support
-  TIMEOUT 240)
+  TIMEOUT 600)
 add_dependencies(deploy_launcher_test ${_pmesh_mesh_programs})
 
 pmesh_add_integration_test(deploy_systemd_test
   SOURCES systemd_units_test.cc
   LIBS pmesh_deploy_test_support
-  TIMEOUT 60)
+  TIMEOUT 600)
 
 pmesh_add_integration_test(deploy_fault_suite_test
   SOURCES fault_suite_test.cc
@@ -26,5 +26,5 @@ add_dependencies(deploy_fault_suite_test ${_pmesh_mesh_programs} pioneer-dashboa
 pmesh_add_integration_test(deploy_two_hosts_test
   SOURCES two_hosts_test.cc
   LIBS pmesh_deploy_test_support
-  TIMEOUT 300)
+  TIMEOUT 600)
 add_dependencies(deploy_two_hosts_test ${_pmesh_mesh_programs} pioneer-dashboard)

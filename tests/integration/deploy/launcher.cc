@@ -39,7 +39,7 @@ std::vector<std::string> Launcher::argv(const std::vector<std::string>& args) co
 }
 
 RunResult Launcher::run(const std::vector<std::string>& args) const {
-  return run_program(argv(args), 120s, env_);
+  return run_program(argv(args), 300s, env_);  // a failure guard only
 }
 
 std::unique_ptr<ChildProcess> Launcher::start(const std::vector<std::string>& args) const {

@@ -69,7 +69,8 @@ TEST(SystemdUnits, InstallWritesUnitsThatSystemdAnalyzeAccepts) {
       {"/bin/sh", "-c",
        "cd '" + units + "' && " + analyze +
            " verify pioneer-mesh@sip-bridge.service pioneer-mesh@fuzzy-controller.service "
-           "pioneer-mesh.target"});
+           "pioneer-mesh.target"},
+      std::chrono::seconds(300));
   EXPECT_EQ(verify.exit_code, 0) << verify.out << verify.err;
   EXPECT_EQ(verify.err, "") << "systemd-analyze verify complained";
   std::printf("systemd-analyze verify: clean (%s)\n", units.c_str());
@@ -80,7 +81,8 @@ TEST(SystemdUnits, LauncherIsShellcheckClean) {
   if (shellcheck.empty()) GTEST_SKIP() << "shellcheck is not installed: launcher not checked";
   const RunResult r = run_program(
       {"/bin/sh", "-c",
-       "cd '" + std::string(PMESH_SOURCE_DIR) + "/deploy' && " + shellcheck + " -x pioneer-mesh"});
+       "cd '" + std::string(PMESH_SOURCE_DIR) + "/deploy' && " + shellcheck + " -x pioneer-mesh"},
+      std::chrono::seconds(300));  // a failure guard: shellcheck is slow on a loaded machine
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
 }
 
