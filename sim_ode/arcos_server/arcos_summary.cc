@@ -12,8 +12,13 @@ std::string arcos_summary(const ArcosServerStats& s) {
   if (s.ignored.empty()) return line + "; every command simulated";
   line += "; not simulated:";
   for (const auto& [number, count] : s.ignored) {
-    line += " " + arcos::command_name(number) + " (" + std::to_string(number) + ") x" +
-            std::to_string(count);
+    // Appended piece by piece: g++ 12 warns (-Wrestrict, wrongly) on a chain of string operator+.
+    line += ' ';
+    line += arcos::command_name(number);
+    line += " (";
+    line += std::to_string(number);
+    line += ") x";
+    line += std::to_string(count);
   }
   return line;
 }

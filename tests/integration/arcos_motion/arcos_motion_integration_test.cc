@@ -54,8 +54,9 @@ class PioneerSimMotion : public ::testing::Test {
   void start(const std::string& world, const std::string& speed) {
     sim_ = std::make_unique<ChildProcess>(std::vector<std::string>{
         pmesh::testing::program("pioneer-sim"), "--speed", speed, "--port", "0", "--world",
-        std::string(PMESH_SOURCE_DIR) + "/sim_ode/worlds/" + world, "--domain",
-        std::to_string(pmesh::testing::test_domain()), "--robot", robot_, "--sonar-noise", "0"});
+        world.front() == '/' ? world : std::string(PMESH_SOURCE_DIR) + "/sim_ode/worlds/" + world,
+        "--domain", std::to_string(pmesh::testing::test_domain()), "--robot", robot_,
+        "--sonar-noise", "0"});
     const std::string ready = "pioneer-sim ready: arcos 127.0.0.1:";
     ASSERT_TRUE(sim_->wait_for_output(ready, 60s)) << sim_->stdout_text() << sim_->stderr_text();
     const std::string out = sim_->stdout_text();
@@ -307,87 +308,114 @@ TEST_F(PioneerSimMotion, ConfigIsAnsweredEveryTimeAndTheRearRingReports) {
 // when something is in the robot's path within half a metre, stop and steer away with HEAD (a
 // heading a little further round each SIP, as AvoidFront's delta heading comes out); when the
 // wheels stall or a bumper touches, back off with VEL, then turn away with HEAD.
-TEST_F(PioneerSimMotion, AWanderingClientGetsPastTheCorridorsFirstObstacle) {
+struct WanderResult {
+  bool passed = false;
+  double x_m = 0, elapsed_s = 0;
+  int avoids = 0, recoveries = 0;
+};
+
+class WanderingClient : public PioneerSimMotion {
+ protected:
+  // Wanders until the SIP's x (plus `start_x`, the world's start) passes `past_x`.
+  WanderResult wander(double start_x, double past_x, double limit_s) {
+    WanderResult w;
+    std::array<std::optional<double>, 16> range_mm{};
+    enum class State { Drive, Avoid, Back, Turn } state = State::Drive;
+    int turn_dir = 0;
+    double until_s = 0, turn_goal = 0;
+    SipPose stalled_at;
+    w.passed = each_sip(
+        [&](const arcos::StandardSip& sip, double t) {
+          for (const auto& r : sip.sonars)
+            if (r.index < 16) range_mm[r.index] = r.range;
+          const SipPose p = pose_of(sip);
+          w.x_m = start_x + p.x_mm / 1000;
+          w.elapsed_s = t;
+          if (w.x_m > past_x) return true;
+          // The nearest echo in the robot's path (a band 0.8 m wide ahead), and its side.
+          double nearest = 1e9, side = 0;
+          for (int i = 1; i <= 6; ++i) {
+            if (!range_mm[i] || *range_mm[i] >= 5000) continue;
+            const arcos::p3at::SonarMount m = arcos::p3at::sonar_mount(i);
+            const double a = m.heading_deg * M_PI / 180;
+            const double px = m.x_mm + *range_mm[i] * std::cos(a);
+            const double py = m.y_mm + *range_mm[i] * std::sin(a);
+            if (px > 0 && std::abs(py) < 400 && px - 254 < nearest) {
+              nearest = px - 254;
+              side = py;
+            }
+          }
+          const bool touched = sip.stall_bumpers != 0;  // a stalled wheel or a bump ring
+          if (touched && state != State::Back && state != State::Turn) {
+            state = State::Back;
+            until_s = t + 4;  // or a quarter metre back, whichever comes first
+            stalled_at = p;
+            ++w.recoveries;
+          }
+          switch (state) {
+            case State::Back:
+              send(Cmd::Vel, -200);
+              if (t >= until_s ||
+                  std::hypot(p.x_mm - stalled_at.x_mm, p.y_mm - stalled_at.y_mm) > 250) {
+                turn_dir = side > 0 ? -1 : 1;
+                turn_goal = p.heading_deg + 45 * turn_dir;
+                send(Cmd::Vel, 0);
+                send(Cmd::Head, static_cast<int>(std::lround(turn_goal)));
+                state = State::Turn;
+                until_s = t + 3;
+              }
+              break;
+            case State::Turn:
+              send(Cmd::Head, static_cast<int>(std::lround(turn_goal)));
+              if (std::abs(std::remainder(p.heading_deg - turn_goal, 360)) < 3 || t >= until_s)
+                state = State::Drive;
+              break;
+            case State::Drive:
+            case State::Avoid:
+              if (nearest < 500) {
+                if (state == State::Drive) {
+                  turn_dir = side > 0 ? -1 : 1;  // away from the side the echo is on
+                  ++w.avoids;
+                }
+                state = State::Avoid;
+                send(Cmd::Vel, 0);
+                send(Cmd::Head, static_cast<int>(std::lround(p.heading_deg + 15 * turn_dir)));
+              } else {
+                if (state == State::Avoid) send(Cmd::RVel, 0);  // clear: stop turning
+                state = State::Drive;
+                send(Cmd::Vel, nearest < 1000 ? 200 : 400);
+              }
+              break;
+          }
+          return false;
+        },
+        limit_s);
+    std::printf("wander: x %.2f m after %.1f simulated s, %d avoids, %d stall recoveries\n", w.x_m,
+                w.elapsed_s, w.avoids, w.recoveries);
+    return w;
+  }
+};
+
+TEST_F(WanderingClient, GetsPastTheCorridorsFirstObstacle) {
   robot_ = "arcos-wander";
   ASSERT_NO_FATAL_FAILURE(start("corridor.yaml", "3"));
   ASSERT_NO_FATAL_FAILURE(handshake());
-  constexpr double kStartX = 0.7;       // corridor.yaml's start, facing +x: odometry x + 0.7
-  constexpr double kPastCabinet = 3.6;  // the cabinet ends at x = 3.25; the robot's rear past it
+  // corridor.yaml starts at x = 0.7 facing +x; the cabinet ends at x = 3.25: past it when the
+  // robot's rear is.
+  const WanderResult w = wander(0.7, 3.6, 90);
+  EXPECT_TRUE(w.passed) << "still at x " << w.x_m << " m after 90 simulated seconds";
+  EXPECT_GE(w.avoids, 1);  // it did have to steer round the cabinet
+}
 
-  std::array<std::optional<double>, 16> range_mm{};
-  enum class State { Drive, Avoid, Back, Turn } state = State::Drive;
-  int turn_dir = 0;
-  double until_s = 0, turn_goal = 0;
-  int avoids = 0, recoveries = 0;
-  double x_m = 0, elapsed_s = 0;
-  const bool passed = each_sip(
-      [&](const arcos::StandardSip& sip, double t) {
-        for (const auto& r : sip.sonars)
-          if (r.index < 16) range_mm[r.index] = r.range;
-        const SipPose p = pose_of(sip);
-        x_m = kStartX + p.x_mm / 1000;
-        elapsed_s = t;
-        if (x_m > kPastCabinet) return true;
-        // The nearest echo in the robot's path (a band 0.8 m wide ahead), and its side.
-        double nearest = 1e9, side = 0;
-        for (int i = 1; i <= 6; ++i) {
-          if (!range_mm[i] || *range_mm[i] >= 5000) continue;
-          const arcos::p3at::SonarMount m = arcos::p3at::sonar_mount(i);
-          const double a = m.heading_deg * M_PI / 180;
-          const double px = m.x_mm + *range_mm[i] * std::cos(a);
-          const double py = m.y_mm + *range_mm[i] * std::sin(a);
-          if (px > 0 && std::abs(py) < 400 && px - 254 < nearest) {
-            nearest = px - 254;
-            side = py;
-          }
-        }
-        const bool touched = (sip.stall_bumpers & 0xFFFF) != 0;
-        if (touched && state != State::Back && state != State::Turn) {
-          state = State::Back;
-          until_s = t + 1.5;
-          ++recoveries;
-        }
-        switch (state) {
-          case State::Back:
-            send(Cmd::Vel, -200);
-            if (t >= until_s) {
-              turn_dir = side > 0 ? -1 : 1;
-              turn_goal = p.heading_deg + 45 * turn_dir;
-              send(Cmd::Vel, 0);
-              send(Cmd::Head, static_cast<int>(std::lround(turn_goal)));
-              state = State::Turn;
-              until_s = t + 3;
-            }
-            break;
-          case State::Turn:
-            send(Cmd::Head, static_cast<int>(std::lround(turn_goal)));
-            if (std::abs(std::remainder(p.heading_deg - turn_goal, 360)) < 3 || t >= until_s)
-              state = State::Drive;
-            break;
-          case State::Drive:
-          case State::Avoid:
-            if (nearest < 500) {
-              if (state == State::Drive) {
-                turn_dir = side > 0 ? -1 : 1;  // away from the side the echo is on
-                ++avoids;
-              }
-              state = State::Avoid;
-              send(Cmd::Vel, 0);
-              send(Cmd::Head, static_cast<int>(std::lround(p.heading_deg + 15 * turn_dir)));
-            } else {
-              if (state == State::Avoid) send(Cmd::RVel, 0);  // clear: stop turning
-              state = State::Drive;
-              send(Cmd::Vel, nearest < 1000 ? 200 : 400);
-            }
-            break;
-        }
-        return false;
-      },
-      90.0);
-  std::printf("wander: x %.2f m after %.1f simulated s, %d avoids, %d stall recoveries\n", x_m,
-              elapsed_s, avoids, recoveries);
-  EXPECT_TRUE(passed) << "still at x " << x_m << " m after 90 simulated seconds";
-  EXPECT_GE(avoids, 1);  // it did have to steer round the cabinet
+TEST_F(WanderingClient, RecoversFromAStallOnWhatTheSonarCannotSee) {
+  robot_ = "arcos-wander-stall";
+  ASSERT_NO_FATAL_FAILURE(start(
+      std::string(PMESH_SOURCE_DIR) + "/tests/integration/arcos_motion/worlds/low_step.yaml", "3"));
+  ASSERT_NO_FATAL_FAILURE(handshake());
+  // The step spans x 1.35-1.65: past it when the robot's rear is beyond 1.95.
+  const WanderResult w = wander(0.0, 2.0, 60);
+  EXPECT_TRUE(w.passed) << "still at x " << w.x_m << " m after 60 simulated seconds";
+  EXPECT_GE(w.recoveries, 1);  // it ran into the step, backed off and went round
 }
 
 }  // namespace

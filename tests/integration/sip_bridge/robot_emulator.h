@@ -39,10 +39,15 @@ class KinematicRobot : public sim::RobotPort {
   void set_max_velocity(double) override {}
   void set_max_rotational_velocity(double) override {}
   void set_rotational_accel(double) override {}
+  void set_heading(double) override {}  // the bridge never sends position commands
+  void turn_by(double) override {}
+  void move_distance(double) override {}
   void stop() override {
     ++stops;
     left_mm_s = right_mm_s = 0;
   }
+  void emergency_stop() override { stop(); }
+  sim::MotionSettings motion_settings() const override { return {}; }
 
   sim::RobotTelemetry take_telemetry() override {
     const auto now = std::chrono::steady_clock::now();
