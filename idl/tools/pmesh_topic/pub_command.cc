@@ -16,7 +16,7 @@ std::string json_text(const std::string& argument) {
   try {
     return validation::read_bounded_file(path, validation::kMaxJsonFileBytes, "JSON file");
   } catch (const validation::FileLimitError& e) {
-    throw UsageError(e.what());
+    throw UsageError("cannot read JSON file '" + path + "' (" + e.what() + ")");
   }
 }
 
