@@ -48,8 +48,8 @@ inline constexpr EnumName<pmesh_ServiceState> kServiceStateNames[] = {
     PMESH_ENUM_VALUE(SERVICE_STARTING), PMESH_ENUM_VALUE(SERVICE_RUNNING),
     PMESH_ENUM_VALUE(SERVICE_DEGRADED), PMESH_ENUM_VALUE(SERVICE_STOPPING),
     PMESH_ENUM_VALUE(SERVICE_STOPPED)};
-inline constexpr EnumName<pmesh_PixelEncoding> kPixelEncodingNames[] = {PMESH_ENUM_VALUE(MONO8),
-                                                                        PMESH_ENUM_VALUE(BGR8)};
+inline constexpr EnumName<pmesh_PixelEncoding> kPixelEncodingNames[] = {
+    PMESH_ENUM_VALUE(MONO8), PMESH_ENUM_VALUE(BGR8), PMESH_ENUM_VALUE(JPEG), PMESH_ENUM_VALUE(PNG)};
 
 #undef PMESH_ENUM_VALUE
 

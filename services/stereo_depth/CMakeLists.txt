@@ -11,6 +11,7 @@ add_library(pmesh_stereo STATIC
   debug_images.cc
   disparity_accuracy.cc
   edge_detector.cc
+  frame_codec.cc
   front_distance_estimator.cc
   internal/bilinear_remap.cc
   internal/matcher_kernels.cc

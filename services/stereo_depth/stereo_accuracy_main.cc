@@ -5,6 +5,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "services/stereo_depth/disparity_accuracy.h"
+#include "services/stereo_depth/frame_codec.h"
 #include "services/stereo_depth/stereo_pipeline.h"
 #include "services/stereo_depth/stereo_presets.h"
 #include "services/stereo_depth/synthetic_scene.h"
@@ -123,6 +126,60 @@ void print(const char* name, const AccuracyFigures& f) {
       100 * f.gross_share());
 }
 
+// The Aloe pair through each frame encoding: bytes of the pair, encode and decode time of the
+// pair (median of 15, one core), and the best preset's accuracy on the decoded pair.
+void compression_table(const MiddleburyPair& aloe, const StereoCalibration& identity) {
+  cv::setNumThreads(1);
+  std::printf("\nCompressed frames: Aloe %dx%d gray pair, best preset\n", aloe.left.cols,
+              aloe.left.rows);
+  std::printf(
+      "| encoding | pair bytes | encode ms | decode ms | matched | within 1 px | gross | mean err "
+      "|\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
+  struct Row {
+    const char* name;
+    FrameEncoding encoding;
+    int quality;
+  };
+  const Row rows[] = {{"raw", FrameEncoding::kRaw, 0},
+                      {"JPEG 95", FrameEncoding::kJpeg, 95},
+                      {"JPEG 85", FrameEncoding::kJpeg, 85},
+                      {"JPEG 70", FrameEncoding::kJpeg, 70},
+                      {"PNG (level 1)", FrameEncoding::kPng, 0}};
+  using Clock = std::chrono::steady_clock;
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  PipelineOptions o;
+  apply_preset("best", o);
+  StereoPipeline pipeline(identity, o);
+  for (const Row& row : rows) {
+    const FrameCodec codec(row.encoding, row.quality > 0 ? row.quality : 85);
+    std::vector<uint8_t> lb, rb;
+    std::vector<double> enc, dec;
+    cv::Mat l = aloe.left, r = aloe.right;
+    for (int i = 0; i < 15; ++i) {
+      const auto t0 = Clock::now();
+      codec.encode(aloe.left, lb);
+      codec.encode(aloe.right, rb);
+      const auto t1 = Clock::now();
+      if (row.encoding != FrameEncoding::kRaw) {
+        l = FrameCodec::decode(lb.data(), lb.size(), aloe.left.cols, aloe.left.rows, "left");
+        r = FrameCodec::decode(rb.data(), rb.size(), aloe.left.cols, aloe.left.rows, "right");
+      }
+      const auto t2 = Clock::now();
+      enc.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      dec.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+    }
+    const StereoResult& res = pipeline.process(l, r);
+    const AccuracyFigures f = evaluate_matches(res.matches, res.contour_pixels, aloe.truth);
+    std::printf("| %s | %zu | %.2f | %.2f | %.1f %% | %.1f %% | %.2f %% | %.2f px |\n", row.name,
+                lb.size() + rb.size(), median(enc), median(dec), 100 * f.matched_share(),
+                100 * f.within_share(), 100 * f.gross_share(), f.mean_abs_error);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -135,7 +192,8 @@ int main(int argc, char** argv) {
   app.add_option("--width", width, "width the Aloe pair is scaled to")->capture_default_str();
   app.add_option("--max-disparity", max_disparity, "largest disparity searched")
       ->capture_default_str();
-  bool periodic_only = false;
+  bool periodic_only = false, compression_only = false;
+  app.add_flag("--compression-only", compression_only, "only the compressed-frame table");
   float uniqueness = kBestUniqueness;
   app.add_option("--uniqueness", uniqueness, "uniqueness margin of the best modes, percent")
       ->capture_default_str();
@@ -149,6 +207,12 @@ int main(int argc, char** argv) {
     }
     const MiddleburyPair aloe =
         load_middlebury(data + "/aloeL.jpg", data + "/aloeR.jpg", data + "/aloeGT.png", width);
+    if (compression_only) {
+      compression_table(
+          aloe, StereoCalibration::rectified(aloe.left.size(), 500, 0.1, aloe.left.cols / 2.0,
+                                             aloe.left.rows / 2.0));
+      return 0;
+    }
     std::printf("Aloe at %dx%d (scale %.4f), disparities 0..%d\n", aloe.left.cols, aloe.left.rows,
                 aloe.scale, max_disparity);
     const StereoCalibration identity = StereoCalibration::rectified(
@@ -211,6 +275,7 @@ int main(int argc, char** argv) {
       std::printf("  (worst %.1f%%)\n", 100 * worst);
     }
     periodic_table(max_disparity, uniqueness);
+    compression_table(aloe, identity);
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "stereo-accuracy: %s\n", e.what());

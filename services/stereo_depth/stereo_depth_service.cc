@@ -12,6 +12,7 @@
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
 #include "services/stereo_depth/debug_images.h"
+#include "services/stereo_depth/frame_codec.h"
 #include "services/stereo_depth/frame_source.h"
 
 namespace pmesh::stereo {
@@ -32,6 +33,14 @@ void decode_stereo_frame(const pmesh_StereoFrame& f, cv::Mat& left, cv::Mat& rig
   // C enum would be undefined behaviour, and bad input must only ever be an error.
   std::underlying_type_t<pmesh_PixelEncoding> encoding = 0;
   std::memcpy(&encoding, &f.encoding, sizeof encoding);
+  if (encoding == pmesh_JPEG || encoding == pmesh_PNG) {
+    const int w = static_cast<int>(f.width), h = static_cast<int>(f.height);
+    left = FrameCodec::decode(f.left._buffer, f.left._length, w, h, "left");
+    right = FrameCodec::decode(f.right._buffer, f.right._length, w, h, "right");
+    if (left.type() != right.type())
+      throw std::invalid_argument("StereoFrame left and right images differ in pixel type");
+    return;
+  }
   int channels = 0;
   if (encoding == pmesh_MONO8) {
     channels = 1;
