@@ -103,7 +103,15 @@ cmd_up() {
   mkdir -p "$RUN_DIR"
   mesh_save
   say "bringing up profile '$profile' on domain $MESH_DOMAIN, robot '$MESH_ROBOT', Cyclone profile ${MESH_CDDS:-built-in loopback}, run folder $RUN_DIR"
-  local name args
+  local name args step
+  for step in "${PROFILE_PREPARE[@]}"; do
+    read -ra args <<<"$step"
+    say "preparing: ${args[*]}"
+    if ! "$BIN/${args[0]}" "${args[@]:1}" >>"$RUN_DIR/prepare.log" 2>&1; then
+      say "up failed: '${args[*]}' failed (see $RUN_DIR/prepare.log)"
+      return 1
+    fi
+  done
   for name in "${PROFILE_SERVICES[@]}"; do
     read -ra args <<<"${PROFILE_ARGS[$name]}"
     if ! svc_start "$name" "${args[@]}"; then

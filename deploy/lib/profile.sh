@@ -5,7 +5,10 @@
 #   cyclonedds FILE|builtin         the Cyclone DDS profile (builtin: the compiled-in loopback)
 #   set NAME [VALUE]                a default for {NAME} (empty without VALUE); `--set NAME=VALUE` wins
 #   service NAME FLAGS...           run program NAME with FLAGS (after the common flags)
-#   when PROG:FLAG service ...      only when `PROG --help` lists FLAG
+#   prepare NAME FLAGS...           run program NAME with FLAGS once, to its end, before the
+#                                   services start (e.g. the simulator writing its camera's
+#                                   calibration for stereo-depth); `up` fails when it fails
+#   when PROG:FLAG service ...      only when `PROG --help` lists FLAG (also: when ... prepare)
 #   unless PROG:FLAG service ...    only when it does not
 #   when exists:PATH service ...    only when PATH exists (unless: when it does not)
 #
@@ -16,7 +19,7 @@
 # Inputs: PROFILE_FILE; VAR_OVERRIDE (assoc, from --set). Outputs: PROFILE_SERVICES (start
 # order), PROFILE_ARGS (assoc NAME -> flags, one string), PROFILE_CDDS, VARS (assoc).
 declare -A VAR_OVERRIDE=() VARS=() PROFILE_ARGS=()
-PROFILE_SERVICES=() PROFILE_CDDS="" PROFILE_SKIPPED=()
+PROFILE_SERVICES=() PROFILE_CDDS="" PROFILE_SKIPPED=() PROFILE_PREPARE=()
 
 profile_names() {
   local f
@@ -45,7 +48,7 @@ profile_load() {
   PROFILE_FILE="$1"
   VARS=([worlds]="$WORLDS_DIR" [rules]="$RULES_DIR" [cyclonedds]="$CDDS_DIR" [profiles]="$PROFILES_DIR"
     [run]="$RUN_DIR" [domain]="$MESH_DOMAIN" [robot]="$MESH_ROBOT")
-  PROFILE_SERVICES=() PROFILE_ARGS=() PROFILE_CDDS="" PROFILE_SKIPPED=()
+  PROFILE_SERVICES=() PROFILE_ARGS=() PROFILE_CDDS="" PROFILE_SKIPPED=() PROFILE_PREPARE=()
   local line n=0 words cond
   # First pass: the set statements, so that order does not matter.
   while IFS= read -r line || [[ -n "$line" ]]; do
@@ -72,13 +75,13 @@ profile_load() {
         [[ -z "$PROFILE_CDDS" || -f "$PROFILE_CDDS" ]] || die "$PROFILE_FILE:$n: no Cyclone profile $PROFILE_CDDS"
         continue ;;
       when | unless)
-        [[ "${words[1]:-}" == ?*:?* && "${words[2]:-}" == service ]] ||
-          die "$PROFILE_FILE:$n: expected '${words[0]} PROGRAM:FLAG|exists:PATH service NAME ...'"
+        [[ "${words[1]:-}" == ?*:?* && ("${words[2]:-}" == service || "${words[2]:-}" == prepare) ]] ||
+          die "$PROFILE_FILE:$n: expected '${words[0]} PROGRAM:FLAG|exists:PATH service|prepare NAME ...'"
         cond="${words[0]} ${words[1]}"
         words=("${words[@]:2}") ;;
     esac
-    [[ "${words[0]}" == service && -n "${words[1]:-}" ]] ||
-      die "$PROFILE_FILE:$n: unknown statement '${words[0]}' (cyclonedds, set, service, when, unless)"
+    [[ ("${words[0]}" == service || "${words[0]}" == prepare) && -n "${words[1]:-}" ]] ||
+      die "$PROFILE_FILE:$n: unknown statement '${words[0]}' (cyclonedds, set, service, prepare, when, unless)"
     local name="${words[1]}"
     if [[ -n "$cond" ]]; then
       local kind="${cond%% *}" what="${cond#* }" has=no why
@@ -94,6 +97,10 @@ profile_load() {
         [[ $kind == when ]] && PROFILE_SKIPPED+=("$name: $why")
         continue
       fi
+    fi
+    if [[ "${words[0]}" == prepare ]]; then
+      PROFILE_PREPARE+=("$name $(expand_vars "${words[*]:2}")")
+      continue
     fi
     [[ -v "PROFILE_ARGS[$name]" ]] && die "$PROFILE_FILE:$n: $name is named twice"
     PROFILE_SERVICES+=("$name")

@@ -6,10 +6,10 @@ set world {worlds}/corridor.yaml
 set sim_extra                       # more pioneer-sim flags (the demo adds --duration here)
 
 # With a simulated camera (pioneer-sim --help lists --write-camera-calibration) the simulator
-# writes its rig's calibration and stereo-depth runs on it; without one, sonar only.
-unless pioneer-sim:--write-camera-calibration service pioneer-sim --headless --world {world} --port {port} {sim_extra}
-when pioneer-sim:--write-camera-calibration service pioneer-sim --headless --world {world} --port {port} --write-camera-calibration {run}/camera.yaml {sim_extra}
+# first writes its rig's true calibration and stereo-depth runs on it; without one, sonar only.
+when pioneer-sim:--write-camera-calibration prepare pioneer-sim --world {world} --write-camera-calibration {run}/camera.yaml
+service pioneer-sim --headless --world {world} --port {port} {sim_extra}
 service sip-bridge --tcp 127.0.0.1:{port}
-when pioneer-sim:--write-camera-calibration service stereo-depth --calibration {run}/camera.yaml
+when pioneer-sim:--write-camera-calibration service stereo-depth --calibration {run}/camera.yaml --camera-height 0.45 --camera-forward 0.2 --camera-pitch 4
 unless pioneer-sim:--write-camera-calibration service fuzzy-controller --no-stereo
 when pioneer-sim:--write-camera-calibration service fuzzy-controller
