@@ -43,7 +43,13 @@ std::string start_pose_problem(const WorldSpec& spec, const Pose2D& pose) {
     extend(c.x - c.radius, c.y - c.radius);
     extend(c.x + c.radius, c.y + c.radius);
   }
-  if (walls && (pose.x < min_x || pose.x > max_x || pose.y < min_y || pose.y > max_y)) {
+  // An extent narrower than the robot encloses nothing (a lone wall ahead, seen across its
+  // thickness): along such an axis there is no inside to be outside of.
+  constexpr double kRobotLength = 0.626;  // with bumpers
+  const bool bounded_x = max_x - min_x > kRobotLength, bounded_y = max_y - min_y > kRobotLength;
+  const bool outside = (bounded_x && (pose.x < min_x || pose.x > max_x)) ||
+                       (bounded_y && (pose.y < min_y || pose.y > max_y));
+  if (walls && outside) {
     char box[128];
     std::snprintf(box, sizeof box, "x %.2f..%.2f m, y %.2f..%.2f m", min_x, max_x, min_y, max_y);
     return "the start " + at(pose) + " is outside the world (its walls and obstacles span " + box +
