@@ -200,6 +200,7 @@ int main(int argc, char** argv) {
   app.add_flag("--compression-only", compression_only, "only the compressed-frame table");
   float uniqueness = kBestUniqueness;
   app.add_option("--uniqueness", uniqueness, "uniqueness margin of the best modes, percent")
+      ->check(pmesh::validation::checked(pmesh::validation::Range::closed(0, 1000, "%")))
       ->capture_default_str();
   app.add_flag("--periodic-only", periodic_only, "only the repetitive-texture scenes");
   CLI11_PARSE(app, argc, argv);

@@ -119,7 +119,7 @@ TEST(StereoDepthService, AnswersStereoFramesWithTheMatchingObstacle) {
   for (int i = 0; i < 2; ++i) {
     const auto got = exchange(writer, reader, frame.sample);
     ASSERT_TRUE(got.has_value()) << service.stderr_text();
-    EXPECT_EQ(got->frame_seq, frame.sample.seq);
+    EXPECT_EQ(got->frame_seq, writer.last_seq());  // the answer is to the frame last written
     ASSERT_TRUE(got->obstacle) << service.stderr_text();
     EXPECT_NEAR(got->distance, 1.5, 0.075);
     EXPECT_GT(got->matched, 100u);
