@@ -190,7 +190,8 @@ TEST(Launcher, WorksFromAnInstalledTree) {
   fs::create_directories(prefix + "/bin");
   fs::create_directories(prefix + "/share/pioneer-mesh");
   fs::copy_file(launcher_path(), prefix + "/bin/pioneer-mesh");
-  for (const char* p : {"pioneer-sim", "sip-bridge", "fuzzy-controller", "pmesh-topic"})
+  for (const char* p :
+       {"pioneer-sim", "sip-bridge", "stereo-depth", "fuzzy-controller", "pmesh-topic"})
     fs::create_symlink(program(p), prefix + "/bin/" + p);
   const std::vector<std::pair<std::string, std::string>> data = {
       {"lib", "/deploy/lib"},         {"profiles", "/deploy/profiles"},

@@ -170,8 +170,12 @@ TEST(TwoHosts, OnboardAndHostPcProfilesAcrossAVethLink) {
                                   "--seed",
                                   "1"};
   if (camera) {
-    sim.push_back("--write-camera-calibration");
-    sim.push_back(calibration);
+    // A tool mode of the simulator: it writes the rig's true calibration and exits.
+    const RunResult written =
+        run_program({program("pioneer-sim"), "--world",
+                     std::string(PMESH_SOURCE_DIR) + "/sim_ode/worlds/corridor.yaml",
+                     "--write-camera-calibration", calibration});
+    ASSERT_EQ(written.exit_code, 0) << written.out << written.err;
   }
   RunResult r = robot_side.run(sim);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
