@@ -56,9 +56,11 @@ cmd_up() {
   fi
   # A new mesh: its settings from the environment and the flags, not from the last one.
   MESH_DOMAIN="${PMESH_DOMAIN:-0}" MESH_ROBOT="${PMESH_ROBOT:-pioneer}" MESH_CDDS="${PMESH_CDDS_CONFIG:-}"
+  MESH_SECURITY="${PMESH_SECURITY_DIR:-}"
   while [[ $# -gt 0 ]]; do
     case "$1" in
       --domain) MESH_DOMAIN="$2"; domain_given=yes; shift 2 ;;
+      --security) MESH_SECURITY="$(readlink -f "$2")"; shift 2 ;;
       --robot) MESH_ROBOT="$2"; shift 2 ;;
       --cdds-config) extra_cdds="$2"; shift 2 ;;
       --set)
@@ -78,6 +80,8 @@ cmd_up() {
   profile_load "$file"
   [[ -z "$extra_cdds" && -z "${PMESH_CDDS_CONFIG:-}" ]] && MESH_CDDS="$PROFILE_CDDS"
   [[ -z "$MESH_CDDS" || -f "$MESH_CDDS" ]] || die "up: no Cyclone profile $MESH_CDDS"
+  [[ -z "$MESH_SECURITY" || -f "$MESH_SECURITY/governance.p7s" ]] ||
+    die "up: $MESH_SECURITY is not a DDS Security set (no governance.p7s; make one with deploy/security/make-security-set)"
   # Another mesh of this robot on the domain would mix with ours: say so, or move.
   local tries=0 clash
   while clash="$(domain_clashes "${PROFILE_SERVICES[@]}")" && [[ -n "$clash" ]]; do

@@ -24,10 +24,12 @@ svc_is_tty() { [[ "$TTY_SERVICES" == *" $1 "* ]]; }
 tmux_socket() { echo "pmesh-$(id -u)-$(cksum <<<"$RUN_DIR" | cut -d' ' -f1)"; }
 tmux_cmd() { tmux -L "$(tmux_socket)" -f /dev/null "$@"; }
 
-# The mesh settings: MESH_DOMAIN, MESH_ROBOT, MESH_CDDS (file or empty), MESH_PROFILE,
-# MESH_SERVICES (start order). Defaults when no mesh.env exists.
+# The mesh settings: MESH_DOMAIN, MESH_ROBOT, MESH_CDDS (file or empty), MESH_SECURITY (a DDS
+# Security set made by deploy/security/make-security-set, or empty), MESH_PROFILE, MESH_SERVICES
+# (start order). Defaults when no mesh.env exists.
 mesh_load() {
   MESH_DOMAIN="${PMESH_DOMAIN:-0}" MESH_ROBOT="${PMESH_ROBOT:-pioneer}" MESH_CDDS="${PMESH_CDDS_CONFIG:-}"
+  MESH_SECURITY="${PMESH_SECURITY_DIR:-}"
   MESH_PROFILE="" MESH_SERVICES=""
   # shellcheck source=/dev/null
   [[ -f "$RUN_DIR/mesh.env" ]] && source "$RUN_DIR/mesh.env"
@@ -38,6 +40,7 @@ mesh_save() {
   {
     printf 'MESH_PROFILE=%q\nMESH_DOMAIN=%q\nMESH_ROBOT=%q\n' "$MESH_PROFILE" "$MESH_DOMAIN" "$MESH_ROBOT"
     printf 'MESH_CDDS=%q\nMESH_SERVICES=%q\n' "$MESH_CDDS" "$MESH_SERVICES"
+    printf 'MESH_SECURITY=%q\n' "$MESH_SECURITY"
   } >"$RUN_DIR/mesh.env"
 }
 
@@ -45,6 +48,8 @@ mesh_save() {
 mesh_common_flags() {
   COMMON_FLAGS=(--domain "$MESH_DOMAIN" --robot "$MESH_ROBOT")
   [[ -n "$MESH_CDDS" ]] && COMMON_FLAGS+=(--cdds-config "$MESH_CDDS")
+  # Each program takes its own identity from the set (named as the program).
+  [[ -n "${MESH_SECURITY:-}" ]] && COMMON_FLAGS+=(--security "$MESH_SECURITY")
   return 0
 }
 

@@ -48,6 +48,8 @@ cmd_install_systemd() {
     echo "PMESH_DOMAIN=$MESH_DOMAIN"
     echo "PMESH_ROBOT=$MESH_ROBOT"
     [[ -n "$cdds_conf" ]] && echo "PMESH_CDDS_CONFIG=$cdds_conf"
+    # The programs read their DDS Security set from here (each its own identity in it).
+    [[ -n "${PMESH_SECURITY_DIR:-}" ]] && echo "PMESH_SECURITY_DIR=$PMESH_SECURITY_DIR"
   } >"$conf/mesh.conf"
   for name in "${PROFILE_SERVICES[@]}"; do
     printf '# Flags of %s (from the %s profile).\nPMESH_ARGS=%s\n' "$name" "$profile" "${PROFILE_ARGS[$name]}" >"$conf/$name.conf"

@@ -258,5 +258,14 @@ TEST(Launcher, BrokenProfileIsNamedWithItsLine) {
       << up.err;
 }
 
+TEST(Launcher, ASecuritySetIsCheckedBeforeAnythingStarts) {
+  const std::string dir = temp_dir("launcher-security");
+  Launcher mesh(dir + "/run");
+  const RunResult up = mesh.run({"up", "sim", "--domain", kDomain, "--security", dir + "/none"});
+  EXPECT_NE(up.exit_code, 0);
+  EXPECT_TRUE(contains(up.err, "is not a DDS Security set (no governance.p7s")) << up.err;
+  EXPECT_EQ(mesh.pid("pioneer-sim"), -1);
+}
+
 }  // namespace
 }  // namespace pmesh::testing
