@@ -46,8 +46,12 @@ add_executable(stereo-accuracy stereo_accuracy_main.cc)
 target_link_libraries(stereo-accuracy PRIVATE pmesh_stereo CLI11::CLI11)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stereo_depth_main.cc)
-  add_library(pmesh_stereo_service STATIC stereo_depth_service.cc frame_source.cc)
+  add_library(pmesh_stereo_service STATIC stereo_depth_service.cc frame_source.cc
+    capture_source.cc)
   target_link_libraries(pmesh_stereo_service PUBLIC pmesh_stereo pmesh_service spdlog::spdlog)
   add_executable(stereo-depth stereo_depth_main.cc)
   target_link_libraries(stereo-depth PRIVATE pmesh_stereo_service CLI11::CLI11)
+  # stereo-camera: a stereo camera (or files) -> StereoFrame, raw or compressed.
+  add_executable(stereo-camera stereo_camera_main.cc stereo_camera_publisher.cc)
+  target_link_libraries(stereo-camera PRIVATE pmesh_stereo_service CLI11::CLI11)
 endif()

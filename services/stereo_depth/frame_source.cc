@@ -25,26 +25,6 @@ bool FileFrameSource::next(cv::Mat& left, cv::Mat& right) {
   return true;
 }
 
-CameraFrameSource::CameraFrameSource(int left_index, int right_index, cv::Size size) {
-  if (!left_.open(left_index))
-    throw std::runtime_error("cannot open left camera " + std::to_string(left_index));
-  if (!right_.open(right_index)) {
-    throw std::runtime_error("cannot open right camera " + std::to_string(right_index));
-  }
-  for (cv::VideoCapture* c : {&left_, &right_}) {
-    c->set(cv::CAP_PROP_FRAME_WIDTH, size.width);
-    c->set(cv::CAP_PROP_FRAME_HEIGHT, size.height);
-  }
-}
-
-bool CameraFrameSource::next(cv::Mat& left, cv::Mat& right) {
-  // Grab both first, then decode: the two exposures are as close in time as the driver allows.
-  if (!left_.grab() || !right_.grab()) throw std::runtime_error("camera grab failed");
-  if (!left_.retrieve(left) || !right_.retrieve(right))
-    throw std::runtime_error("camera retrieve failed");
-  return true;
-}
-
 std::vector<ImagePair> read_pair_list(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".xml" || ext == ".yml" || ext == ".yaml") return read_image_list(path);

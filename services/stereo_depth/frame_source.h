@@ -1,10 +1,9 @@
 // Where stereo-depth gets raw stereo pairs when it is not listening to StereoFrame: image files
-// (one pair, or a list of pairs) or two cameras through OpenCV's VideoCapture, so the service
-// runs on a real stereo camera as well as on the mesh.
+// (one pair, or a list of pairs) or a stereo camera through OpenCV's VideoCapture
+// (capture_source.h), so the service runs on a real stereo camera as well as on the mesh.
 #pragma once
 
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <cstdint>
 #include <memory>
@@ -32,16 +31,6 @@ class FileFrameSource : public FrameSource {
   std::vector<ImagePair> pairs_;
   bool loop_;
   std::size_t index_ = 0;
-};
-
-class CameraFrameSource : public FrameSource {
- public:
-  // Throws std::runtime_error when a camera cannot be opened.
-  CameraFrameSource(int left_index, int right_index, cv::Size size);
-  bool next(cv::Mat& left, cv::Mat& right) override;
-
- private:
-  cv::VideoCapture left_, right_;
 };
 
 // Reads a list of pairs: an OpenCV image list (XML/YAML, like stereo_calib.xml), or a text file

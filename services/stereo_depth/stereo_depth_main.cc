@@ -30,8 +30,12 @@ int main(int argc, char** argv) {
   app.add_flag("--loop", config.loop_files, "repeat the files forever");
   app.add_option("--rate", config.file_rate_hz, "frames per second from files")
       ->capture_default_str();
-  app.add_option("--camera-left", config.camera_left, "left camera index (VideoCapture)");
-  app.add_option("--camera-right", config.camera_right, "right camera index (VideoCapture)");
+  app.add_option("--camera-left", config.camera_left,
+                 "left camera (VideoCapture: index, device, GStreamer/FFmpeg string, video file, "
+                 "image sequence like left_%03d.png), or the side-by-side one");
+  app.add_option("--camera-right", config.camera_right, "right camera");
+  app.add_flag("--side-by-side", config.side_by_side,
+               "--camera-left delivers both images in one frame, left half first");
   app.add_option("--camera", config.camera, "only StereoFrame samples of this camera rig");
   app.add_option("--debug-dir", config.debug_dir,
                  "write rectified, morphology, contour and match images here");
@@ -105,8 +109,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "stereo-depth: --left and --right go together\n");
     return 2;
   }
-  if ((config.camera_left >= 0) != (config.camera_right >= 0)) {
-    std::fprintf(stderr, "stereo-depth: --camera-left and --camera-right go together\n");
+  if (!config.camera_left.empty() && config.side_by_side != config.camera_right.empty()) {
+    std::fprintf(stderr,
+                 "stereo-depth: --camera-left and --camera-right go together, or --camera-left "
+                 "with --side-by-side\n");
     return 2;
   }
   return pmesh::run_service("stereo-depth", common, [&](pmesh::ServiceContext& ctx) {

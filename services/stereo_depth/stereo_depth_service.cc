@@ -11,6 +11,7 @@
 #include "idl/runtime/idl_fields.h"
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
+#include "services/stereo_depth/capture_source.h"
 #include "services/stereo_depth/debug_images.h"
 #include "services/stereo_depth/frame_codec.h"
 #include "services/stereo_depth/frame_source.h"
@@ -214,10 +215,10 @@ int StereoDepthService::run() {
     FileFrameSource source(config_.files, config_.loop_files);
     return run_source(source, true);
   }
-  if (config_.camera_left >= 0 && config_.camera_right >= 0) {
-    CameraFrameSource source(config_.camera_left, config_.camera_right,
-                             pipeline_.calibration().image_size);
-    return run_source(source, false);
+  if (!config_.camera_left.empty()) {
+    CaptureSource source({config_.camera_left, config_.camera_right, config_.side_by_side,
+                          pipeline_.calibration().image_size, 0, false});
+    return run_source(source, !source.live());
   }
   return run_dds();
 }

@@ -27,8 +27,11 @@ struct StereoDepthConfig {
   std::vector<ImagePair> files;  // non-empty: read these pairs instead of StereoFrame
   bool loop_files = false;
   double file_rate_hz = 5;
-  int camera_left = -1;  // both >= 0: read two cameras instead of StereoFrame
-  int camera_right = -1;
+  // Non-empty: read a stereo camera instead of StereoFrame (capture_source.h: index, device,
+  // GStreamer/FFmpeg string, video file, image sequence); right empty with side_by_side.
+  std::string camera_left;
+  std::string camera_right;
+  bool side_by_side = false;
   std::string debug_dir;         // non-empty: write intermediate images there
   int debug_every = 1;           // every n-th frame
   std::size_t max_points = 512;  // points published per frame (the IDL's bound)
