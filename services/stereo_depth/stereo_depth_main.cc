@@ -51,6 +51,9 @@ int main(int argc, char** argv) {
          "(NCC + sub-pixel + left-right check + coarse-to-fine + no horizontal edges + uniqueness)")
       ->check(CLI::IsMember({"published", "ncc", "best"}))
       ->capture_default_str();
+  bool no_warm_up = false;
+  app.add_flag("--no-warm-up", no_warm_up,
+               "skip the made-up frame run at start (then the first real frame pays the set-up)");
   float uniqueness = -1;
   app.add_option("--uniqueness", uniqueness,
                  "uniqueness margin, percent (0 off; default: the preset's, 100 in best)");
@@ -104,6 +107,7 @@ int main(int argc, char** argv) {
     p.front.roi_bottom = roi[3];
   }
   apply_preset(mode, p);
+  p.warm_up = !no_warm_up;
   if (uniqueness >= 0) p.matcher.uniqueness = uniqueness;
   if (left.empty() != right.empty()) {
     std::fprintf(stderr, "stereo-depth: --left and --right go together\n");

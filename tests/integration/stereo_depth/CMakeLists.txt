@@ -3,3 +3,7 @@ pmesh_add_integration_test(stereo_depth_service_test
   LIBS pmesh_stereo pmesh_runtime)
 # The service under test must be built first.
 add_dependencies(stereo_depth_service_test stereo-depth)
+pmesh_add_integration_test(stereo_camera_test
+  SOURCES stereo_camera_test.cc
+  LIBS pmesh_stereo pmesh_runtime)
+add_dependencies(stereo_camera_test stereo-camera stereo-depth)
