@@ -55,10 +55,12 @@ int main(int argc, char** argv) {
   app.add_option("--rate", config.file_rate_hz, "frames per second from files")
       ->check(checked(Range::above(0, 1000, "Hz")))
       ->capture_default_str();
-  app.add_option("--camera-left", config.camera_left, "left camera index (VideoCapture)")
-      ->check(checked(Range::closed(-1, 99)));
-  app.add_option("--camera-right", config.camera_right, "right camera index (VideoCapture)")
-      ->check(checked(Range::closed(-1, 99)));
+  app.add_option("--camera-left", config.camera_left,
+                 "left camera (VideoCapture: index, device, GStreamer/FFmpeg string, video file, "
+                 "image sequence like left_%03d.png), or the side-by-side one");
+  app.add_option("--camera-right", config.camera_right, "right camera");
+  app.add_flag("--side-by-side", config.side_by_side,
+               "--camera-left delivers both images in one frame, left half first");
   app.add_option("--camera", config.camera, "only StereoFrame samples of this camera rig");
   app.add_option("--debug-dir", config.debug_dir,
                  "write rectified, morphology, contour and match images here");
@@ -76,6 +78,9 @@ int main(int argc, char** argv) {
          "(NCC + sub-pixel + left-right check + coarse-to-fine + no horizontal edges + uniqueness)")
       ->check(CLI::IsMember({"published", "ncc", "best"}))
       ->capture_default_str();
+  bool no_warm_up = false;
+  app.add_flag("--no-warm-up", no_warm_up,
+               "skip the made-up frame run at start (then the first real frame pays the set-up)");
   float uniqueness = -1;
   app.add_option("--uniqueness", uniqueness,
                  "uniqueness margin, percent (0 off; default: the preset's, 100 in best)")
@@ -153,6 +158,7 @@ int main(int argc, char** argv) {
     p.front.roi_bottom = roi[3];
   }
   apply_preset(mode, p);
+  p.warm_up = !no_warm_up;
   if (uniqueness >= 0) p.matcher.uniqueness = uniqueness;
   if (const std::string why = inconsistency(p); !why.empty()) {
     std::fprintf(stderr, "stereo-depth: %s\n", why.c_str());
@@ -162,8 +168,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "stereo-depth: --left and --right go together\n");
     return 2;
   }
-  if ((config.camera_left >= 0) != (config.camera_right >= 0)) {
-    std::fprintf(stderr, "stereo-depth: --camera-left and --camera-right go together\n");
+  if (!config.camera_left.empty() && config.side_by_side != config.camera_right.empty()) {
+    std::fprintf(stderr,
+                 "stereo-depth: --camera-left and --camera-right go together, or --camera-left "
+                 "with --side-by-side\n");
     return 2;
   }
   return pmesh::run_service("stereo-depth", common, [&](pmesh::ServiceContext& ctx) {

@@ -41,6 +41,7 @@ const std::vector<Program>& programs() {
       {"fuzzy-controller", {}},
       {"pioneer-dashboard", {}},
       {"stereo-depth", {}},
+      {"stereo-camera", {}},
       {"stereo-calibrate", {}},
       {"stereo-accuracy", {}},
       {"pmesh-topic", {}},
