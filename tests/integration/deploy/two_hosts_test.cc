@@ -171,6 +171,7 @@ TEST(TwoHosts, OnboardAndHostPcProfilesAcrossAVethLink) {
                                   "1"};
   if (camera) {
     // A tool mode of the simulator: it writes the rig's true calibration and exits.
+    std::filesystem::create_directories(dir + "/robot");
     const RunResult written =
         run_program({program("pioneer-sim"), "--world",
                      std::string(PMESH_SOURCE_DIR) + "/sim_ode/worlds/corridor.yaml",
