@@ -172,6 +172,8 @@ SimTruthSample from_idl(const pmesh_SimTruth& s) {
   out.distance_travelled_m = s.distance_travelled_m;
   out.collision_count = s.collision_count;
   out.in_contact = s.in_contact;
+  out.front_obstacle = s.front_obstacle;
+  out.front_distance_m = s.front_distance_m;
   return out;
 }
 

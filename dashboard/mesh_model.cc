@@ -172,6 +172,8 @@ void MeshModel::on_sample(const SimTruthSample& s, int64_t received_ns, uint64_t
   d.distance_travelled_m = finite(s.distance_travelled_m);
   d.collision_count = s.collision_count;
   d.in_contact = s.in_contact;
+  d.front_obstacle = s.front_obstacle && std::isfinite(s.front_distance_m);
+  d.front_distance_m = finite(s.front_distance_m);
   r.truth = d;
 }
 

@@ -108,6 +108,8 @@ struct SimTruthSample {
   float distance_travelled_m = 0;
   uint32_t collision_count = 0;
   bool in_contact = false;
+  bool front_obstacle = false;  // the true nearest obstacle in the camera's front region
+  float front_distance_m = 0;
 };
 
 struct ServiceStatusSample {

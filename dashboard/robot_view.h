@@ -131,6 +131,9 @@ struct TruthData {
   float distance_travelled_m = 0;
   uint32_t collision_count = 0;
   bool in_contact = false;
+  // The simulator's truth for the stereo front distance (what stereo-depth should measure).
+  bool front_obstacle = false;
+  float front_distance_m = 0;
 };
 
 struct ServiceData {

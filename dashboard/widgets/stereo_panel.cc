@@ -8,8 +8,8 @@ std::string StereoPanel::title() const {
   return "Stereo";
 }
 
-int StereoPanel::preferred_rows(const RobotView&, int) const {
-  return 2;
+int StereoPanel::preferred_rows(const RobotView& view, int) const {
+  return view.truth ? 3 : 2;  // with the simulator's truth: the measured front beside the true one
 }
 
 void StereoPanel::draw(Canvas& canvas, const RobotView& view) const {
@@ -34,6 +34,16 @@ void StereoPanel::draw(Canvas& canvas, const RobotView& view) const {
              internal::format("match %u/%u  disp %.1fpx  %.1fms", s.matched_points,
                               s.contour_points, s.disparity_px, s.processing_time_s * 1e3),
              stale ? Attr::Dim : Attr::Normal);
+  if (view.truth && canvas.rows() > 2) {
+    const TruthData& t = *view.truth;
+    canvas.put(2, 0, "true", Attr::Dim);
+    canvas.put(2, 6, t.front_obstacle ? internal::format("%.2f m", t.front_distance_m) : "clear",
+               Attr::Dim);
+    if (t.front_obstacle && s.obstacle) {
+      canvas.put(2, 14, internal::format("error %+.2f m", s.front_distance_m - t.front_distance_m),
+                 stale ? Attr::Dim : Attr::Normal);
+    }
+  }
 }
 
 }  // namespace pmesh::dashboard

@@ -182,6 +182,27 @@ TEST(StereoPanel, ShowsFrontDistanceAndAgeAndGoesStale) {
   EXPECT_TRUE(stale.contains("STALE 3.0s")) << stale.text();
 }
 
+TEST(StereoPanel, ShowsTheTrueFrontDistanceBesideTheMeasuredOne) {
+  MeshModel model;
+  model.on_sample(testing::stereo_obstacle("s", 1.87f, 1, kT0), kT0);
+  SimTruthSample truth;
+  truth.robot = "s";
+  truth.seq = 1;
+  truth.stamp_ns = kT0;
+  truth.front_obstacle = true;
+  truth.front_distance_m = 1.80f;
+  model.on_sample(truth, kT0);
+  const RobotView view = model.view("s", kT0);
+  EXPECT_EQ(StereoPanel().preferred_rows(view, 60), 3);
+  const TextScreen screen = draw(StereoPanel(), view, 3, 60);
+  EXPECT_TRUE(screen.contains("true  1.80 m")) << screen.text();
+  EXPECT_TRUE(screen.contains("error +0.07 m")) << screen.text();
+  // Without the simulator there is no truth, and the panel keeps its two rows.
+  MeshModel real;
+  real.on_sample(testing::stereo_obstacle("s", 1.87f, 1, kT0), kT0);
+  EXPECT_EQ(StereoPanel().preferred_rows(real.view("s", kT0), 60), 2);
+}
+
 TEST(RobotPanel, ShowsOdometryAndLink) {
   MeshModel model;
   model.on_sample(testing::robot_state("p", 0.1f, 0.1f, 1, kT0), kT0);
