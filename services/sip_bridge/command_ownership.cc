@@ -30,8 +30,11 @@ std::optional<std::string> CommandOwnership::on_writers(const std::vector<Writer
   std::string text = std::to_string(tied.size()) +
                      " WheelCommand writers share the top ownership " + "strength " +
                      std::to_string(top) + ": only one drives, chosen by DDS's tie-break (writers:";
-  for (const uint64_t h : tied)
-    text += " " + describe(h);
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, wrongly) on " " + std::string at -O3.
+  for (const uint64_t h : tied) {
+    text += ' ';
+    text += describe(h);
+  }
   return text + ")";
 }
 
