@@ -10,6 +10,6 @@ set sim_extra                       # more pioneer-sim flags (the demo adds --du
 when pioneer-sim:--write-camera-calibration prepare pioneer-sim --world {world} --write-camera-calibration {run}/camera.yaml
 service pioneer-sim --headless --world {world} --port {port} {sim_extra}
 service sip-bridge --tcp 127.0.0.1:{port}
-when pioneer-sim:--write-camera-calibration service stereo-depth --calibration {run}/camera.yaml --camera-height 0.45 --camera-forward 0.2 --camera-pitch 4
+when pioneer-sim:--write-camera-calibration service stereo-depth --calibration {run}/camera.yaml --camera-height 0.45 --camera-forward 0.2 --camera-lateral 0.06 --camera-pitch 4
 unless pioneer-sim:--write-camera-calibration service fuzzy-controller --no-stereo
 when pioneer-sim:--write-camera-calibration service fuzzy-controller

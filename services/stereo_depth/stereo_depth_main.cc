@@ -125,6 +125,10 @@ int main(int argc, char** argv) {
   app.add_option("--camera-forward", p.mount.forward_m, "camera ahead of the robot origin, m")
       ->check(checked(Range::closed(-2, 2, "m")))
       ->capture_default_str();
+  app.add_option("--camera-lateral", p.mount.lateral_m,
+                 "left camera left of the robot's centre line, m (the simulated rig: 0.06)")
+      ->check(checked(Range::closed(-2, 2, "m")))
+      ->capture_default_str();
   app.add_option("--camera-pitch", pitch_deg, "camera pitch, degrees, positive down")
       ->check(checked(Range::closed(-90, 90, "degrees")))
       ->capture_default_str();
