@@ -2,3 +2,9 @@ pmesh_add_integration_test(closed_loop_test
   SOURCES closed_loop_test.cc
   LIBS pmesh_runtime)
 add_dependencies(closed_loop_test pioneer-sim sip-bridge fuzzy-controller)
+
+pmesh_add_integration_test(closed_loop_stereo_test
+  SOURCES closed_loop_stereo_test.cc
+  TIMEOUT 400
+  LIBS pmesh_runtime)
+add_dependencies(closed_loop_stereo_test pioneer-sim sip-bridge stereo-depth fuzzy-controller)
