@@ -10,8 +10,10 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,10 +29,16 @@ namespace {
 
 using namespace std::chrono_literals;
 
-constexpr double kSimSeconds = 75;
-constexpr double kKillAt = 35;     // simulated s: stereo-depth is SIGKILLed here
+// As long as the sonar-only loop (closed_loop_test): enough to pass the corridor's obstacles.
+constexpr double kSimSeconds = 60;
+constexpr double kKillAt = 30;     // simulated s: stereo-depth is SIGKILLed here
 constexpr double kSonarOnly = 10;  // simulated s without stereo-depth before it is restarted
-constexpr const char* kSpeed = "2";
+// Real time, not faster: the controller ages stereo results on the wall clock (0.5 s), so the
+// camera and stereo-depth must keep up in wall time; at --speed 1 they have half the work per
+// wall second. They still need the CPU: on the shared 2-core machine at a load average of 6 to 8
+// the camera took 154 to 286 ms of wall time a pair (6.7 ms of CPU), dropped most frames, and
+// the results that came arrived stale, so the stereo share fell below half (see the report).
+constexpr const char* kSpeed = "1";
 
 // Every sample, whatever the publisher's history: the test pairs results with the truth.
 template <MeshSample T>
@@ -50,7 +58,8 @@ struct TruthPoint {
 
 // The truth sample nearest in wall time to `stamp_ns` (truth is stamped when published, the
 // camera's frames with the wall time of their exposure); null when none is within 50 ms.
-const TruthPoint* nearest_truth(const std::vector<TruthPoint>& truth, int64_t stamp_ns) {
+const TruthPoint* nearest_truth(const std::vector<TruthPoint>& truth, int64_t stamp_ns,
+                                int64_t max_gap_ns = 50'000'000) {
   auto it = std::lower_bound(truth.begin(), truth.end(), stamp_ns,
                              [](const TruthPoint& t, int64_t s) { return t.stamp_ns < s; });
   const TruthPoint* best = nullptr;
@@ -58,12 +67,12 @@ const TruthPoint* nearest_truth(const std::vector<TruthPoint>& truth, int64_t st
   if (it != truth.begin() &&
       (!best || stamp_ns - std::prev(it)->stamp_ns < best->stamp_ns - stamp_ns))
     best = &*std::prev(it);
-  if (!best || std::llabs(best->stamp_ns - stamp_ns) > 50'000'000) return nullptr;
+  if (!best || std::llabs(best->stamp_ns - stamp_ns) > max_gap_ns) return nullptr;
   return best;
 }
 
 double sim_time_at(const std::vector<TruthPoint>& truth, int64_t stamp_ns) {
-  const TruthPoint* t = nearest_truth(truth, stamp_ns);
+  const TruthPoint* t = nearest_truth(truth, stamp_ns, INT64_MAX);
   return t ? t->sim_time_s : -1;
 }
 
@@ -142,8 +151,14 @@ TEST(ClosedLoopStereo, StereoFeedsTheFrontNoCollisionAndSonarTakesOverWhenStereo
   int steps_up = 0, stereo_up = 0, steps_restarted = 0, stereo_restarted = 0, steps_all = 0,
       stereo_all = 0, stereo_while_killed_after_fallback = 0;
   int obstacles_received = 0, obstacles_with_distance = 0, disagree_truth = 0;
+  // Why the front was not from stereo while stereo-depth ran: its result was stale (older than
+  // the controller's stereo deadline), it saw nothing in range, or something else.
+  int stale_up = 0, nothing_up = 0;
   std::vector<double> errors;  // |stereo - truth| front distance, metres
   std::vector<double> signed_errors;
+  // Every pair, for looking into the error (sim time, truth, stereo, disparity, cluster size).
+  std::ofstream pairs(dir + "/front_pairs.csv");
+  pairs << "sim_time_s,truth_m,stereo_m,disparity_px,matched_points\n";
   int64_t kill_wall_ns = 0, fallback_stamp_ns = 0;
   std::chrono::steady_clock::time_point kill_steady, fallback_steady;
   double kill_sim = -1, restart_sim = -1;
@@ -179,6 +194,8 @@ TEST(ClosedLoopStereo, StereoFeedsTheFrontNoCollisionAndSonarTakesOverWhenStereo
         if (t->front_obstacle) {
           errors.push_back(std::abs(o.front_distance_m - t->front_distance_m));
           signed_errors.push_back(o.front_distance_m - t->front_distance_m);
+          pairs << t->sim_time_s << ',' << t->front_distance_m << ',' << o.front_distance_m << ','
+                << o.disparity_px << ',' << o.matched_points << '\n';
         } else {
           ++disagree_truth;
         }
@@ -189,6 +206,10 @@ TEST(ClosedLoopStereo, StereoFeedsTheFrontNoCollisionAndSonarTakesOverWhenStereo
       const bool from_stereo = c.front_source == pmesh_SOURCE_STEREO;
       ++steps_all;
       stereo_all += from_stereo;
+      if ((phase == kUp || phase == kRestarted) && !from_stereo) {
+        stale_up += std::strstr(c.reason, "stereo stale") != nullptr;
+        nothing_up += std::strstr(c.reason, "stereo sees nothing") != nullptr;
+      }
       if (phase == kUp) {
         ++steps_up;
         stereo_up += from_stereo;
@@ -244,7 +265,8 @@ TEST(ClosedLoopStereo, StereoFeedsTheFrontNoCollisionAndSonarTakesOverWhenStereo
       stereo_again_stamp_ns ? sim_time_at(truth, *stereo_again_stamp_ns) - restart_sim : -1;
   std::printf(
       "closed loop, stereo live, corridor, %.1f simulated s: progress along x %.2f m, distance "
-      "%.2f m, min clearance %.3f m, collisions %u (picture %s/trajectory.png)\n"
+      "%.2f m, min clearance %.3f m, collisions %u (picture %s/trajectory.png, pairs "
+      "front_pairs.csv)\n"
       "  stereo front share: %.1f %% of %d steps while stereo-depth ran (before the kill), %.1f %% "
       "of %d after the restart, %.1f %% of all %d steps\n"
       "  StereoObstacle received: %d (%d with a front distance; %d of those where the truth "
@@ -260,6 +282,15 @@ TEST(ClosedLoopStereo, StereoFeedsTheFrontNoCollisionAndSonarTakesOverWhenStereo
       obstacles_with_distance, disagree_truth, errors.size(), percentile(errors, 0.5),
       percentile(errors, 0.95), percentile(signed_errors, 0.5), kill_sim, fallback_sim,
       fallback_wall, distance_at_restart - distance_at_kill, restart_sim, again_sim);
+  const std::string sim_log = sim.stderr_text();
+  const auto camera_line = sim_log.rfind("camera: ");
+  std::printf(
+      "  steps without stereo while stereo-depth ran: %d on a stale result, %d with nothing "
+      "in range; pioneer-sim %s\n",
+      stale_up, nothing_up,
+      camera_line == std::string::npos
+          ? "printed no camera summary"
+          : sim_log.substr(camera_line, sim_log.find('\n', camera_line) - camera_line).c_str());
   RecordProperty("stereo_share_percent", std::to_string(share(stereo_up, steps_up)));
   RecordProperty("front_error_median_m", std::to_string(percentile(errors, 0.5)));
   RecordProperty("front_error_p95_m", std::to_string(percentile(errors, 0.95)));
