@@ -87,7 +87,7 @@ TEST(StereoOnRenderedFrames, FrontDistanceWithinFivePercent) {
   options.matcher.lr_check = true;
   options.matcher.coarse_to_fine = true;
   options.contours.max_edge_slope = 2.0;
-  options.matcher.max_disparity = 255;  // 0.5 m ahead of the robot is 0.3 m from the camera
+  options.nearest_m = 0.4;  // as stereo-depth: the disparity range follows from the rig
   options.mount.height_m = cam.height_above_floor;
   options.mount.forward_m = cam.forward;
   options.mount.lateral_m = cam.lateral + cam.baseline / 2;  // the left camera's centre
@@ -96,15 +96,13 @@ TEST(StereoOnRenderedFrames, FrontDistanceWithinFivePercent) {
   options.front.half_width_m = cam.front_half_width;
   stereo::StereoPipeline pipeline(rig.calibration(), options);
 
-  // Facing the bin (x 5.25 at its front, centre y -0.6) and the end wall (x 12). A plain wall
-  // 0.5 m ahead (0.3 m from the cameras, filling the view) gives no result at all: the robot
-  // would fall back to its sonar there; every other distance gives a measurement.
+  // Facing the bin (x 5.25 at its front, centre y -0.6) and the end wall (x 12), from 0.5 to 3 m.
+  // 0.5 m ahead is 0.3 m from the cameras, nearer than stereo-depth's --nearest 0.4.
   struct Target {
-    double face_x, y, nearest;
+    double face_x, y;
   };
-  for (const Target target : {Target{5.25, -0.55, 0.5}, Target{12.0, 0.4, 0.75}}) {
+  for (const Target target : {Target{5.25, -0.55}, Target{12.0, 0.4}}) {
     for (const double distance : {0.5, 0.75, 1.0, 1.5, 2.0, 2.5, 3.0}) {
-      if (distance < target.nearest) continue;
       const Pose2D pose{target.face_x - distance, target.y, 0};
       const auto truth = true_front_distance(
           world, pose, {cam.front_min_forward, cam.front_max_range, cam.front_half_width});
@@ -115,7 +113,26 @@ TEST(StereoOnRenderedFrames, FrontDistanceWithinFivePercent) {
       renderer.render(rig.left(), robot * rig.left().in_robot(), 0, PixelFormat::Mono8, left);
       renderer.render(rig.right(), robot * rig.right().in_robot(), 1, PixelFormat::Mono8, right);
       const stereo::StereoResult& result = pipeline.process(left, right);
-      ASSERT_TRUE(result.front.obstacle) << "target " << target.face_x << " at " << distance;
+      if (!result.front.obstacle) {
+        // The plain end wall 0.5 m ahead fills the view with no edge at all: nothing to match,
+        // so no result, and the controller takes its front from the sonar (input_fusion.cc).
+        // Never a wrong distance: a blank view is the only excuse for no result.
+        std::printf("target x %.2f, true %.3f m: no result, %zu contour pixels in view\n",
+                    target.face_x, *truth, result.stats.searched);
+        EXPECT_LT(result.stats.searched, 50u) << "target " << target.face_x << " at " << distance;
+        EXPECT_LE(distance, 0.5) << "no result at " << distance << " m";
+        continue;
+      }
+      if (result.front.too_near) {
+        // A plain wall 0.5 m ahead is 0.3 m from the cameras, nearer than the disparity range
+        // reaches: reported as too near to measure (the controller takes that as near), with
+        // the nearest distance measurable as an upper bound, never a wrong far distance.
+        std::printf("target x %.2f, true %.3f m: too near to measure (beyond %.3f m), %d points\n",
+                    target.face_x, *truth, result.front.distance_m, result.front.beyond_range);
+        EXPECT_LE(*truth, result.front.distance_m) << "target " << target.face_x;
+        EXPECT_LE(distance, 0.5) << "too near at " << distance << " m";
+        continue;
+      }
       const double error = (result.front.distance_m - *truth) / *truth;
       std::printf("target x %.2f, true %.3f m: stereo %.3f m (%+.1f %%), cluster %d of %d\n",
                   target.face_x, *truth, result.front.distance_m, 100 * error,
