@@ -24,6 +24,7 @@
 #include "idl/runtime/reader.h"
 #include "idl/runtime/topic.h"
 #include "tests/support/child_process.h"
+#include "tests/support/percentile.h"
 #include "tests/support/test_environment.h"
 
 namespace pmesh {
@@ -42,11 +43,7 @@ QosSettings keep_all(Participant& participant) {
   return q;
 }
 
-double percentile_ms(std::vector<double> v, double p) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
+using pmesh::testing::percentile;
 
 void BM_ExposureToObstacleAndCommand(benchmark::State& state) {
   const int seconds = static_cast<int>(state.range(0));
@@ -124,16 +121,16 @@ void BM_ExposureToObstacleAndCommand(benchmark::State& state) {
       g_failed = true;
       return;
     }
-    state.counters["obstacle_p50_ms"] = percentile_ms(to_obstacle_ms, 0.5);
-    state.counters["obstacle_p99_ms"] = percentile_ms(to_obstacle_ms, 0.99);
-    state.counters["command_p50_ms"] = percentile_ms(to_command_ms, 0.5);
-    state.counters["command_p99_ms"] = percentile_ms(to_command_ms, 0.99);
+    state.counters["obstacle_p50_ms"] = percentile(to_obstacle_ms, 0.5);
+    state.counters["obstacle_p99_ms"] = percentile(to_obstacle_ms, 0.99);
+    state.counters["command_p50_ms"] = percentile(to_command_ms, 0.5);
+    state.counters["command_p99_ms"] = percentile(to_command_ms, 0.99);
     state.counters["results"] = static_cast<double>(to_obstacle_ms.size());
     state.counters["steps"] = static_cast<double>(to_command_ms.size());
     // What limits the first figure: stereo-depth's own time per frame, and the frames it never
     // processed (the camera-frame QoS keeps only the newest frame while it is busy).
-    state.counters["processing_p50_ms"] = percentile_ms(processing_ms, 0.5);
-    state.counters["processing_p99_ms"] = percentile_ms(processing_ms, 0.99);
+    state.counters["processing_p50_ms"] = percentile(processing_ms, 0.5);
+    state.counters["processing_p99_ms"] = percentile(processing_ms, 0.99);
     state.counters["frames"] = static_cast<double>(last_frame - first_frame + 1);
   }
 }

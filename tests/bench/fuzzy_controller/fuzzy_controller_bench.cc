@@ -22,6 +22,7 @@
 #include "idl/runtime/writer.h"
 #include "services/fuzzy_controller/controller_core.h"
 #include "tests/support/child_process.h"
+#include "tests/support/percentile.h"
 #include "tests/support/test_environment.h"
 
 namespace pmesh::fuzzy {
@@ -31,12 +32,7 @@ using namespace std::chrono_literals;
 
 bool g_smoke = false;
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
-  return v[std::min(i, v.size() - 1)];
-}
+using pmesh::testing::percentile;
 
 // Inputs sweeping the universe, so every part of the rule base is exercised.
 std::vector<EngineInputs> sweep() {

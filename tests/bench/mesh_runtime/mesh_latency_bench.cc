@@ -27,6 +27,7 @@
 #include "tests/bench/mesh_runtime/ddsperf_run.h"
 #include "tests/bench/mesh_runtime/ping_pong.h"
 #include "tests/support/child_process.h"
+#include "tests/support/percentile.h"
 
 namespace pmesh::bench {
 namespace {
@@ -38,12 +39,7 @@ struct Measured {
   uint64_t lost = 0;
 };
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
-  return v[std::min(i, v.size() - 1)];
-}
+using pmesh::testing::percentile;
 
 OwnedSample<pmesh_SonarScan> sonar_sample() {
   OwnedSample<pmesh_SonarScan> s;

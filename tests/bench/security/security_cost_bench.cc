@@ -27,6 +27,7 @@
 #include "idl/service/shutdown_signal.h"
 #include "tests/bench/mesh_runtime/ping_pong.h"
 #include "tests/support/child_process.h"
+#include "tests/support/percentile.h"
 #include "tests/support/test_environment.h"
 
 namespace pmesh::bench {
@@ -35,12 +36,7 @@ namespace {
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
-  return v[std::min(i, v.size() - 1)];
-}
+using pmesh::testing::percentile;
 
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();

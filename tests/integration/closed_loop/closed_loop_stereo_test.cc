@@ -22,6 +22,7 @@
 #include "idl/runtime/reader.h"
 #include "idl/runtime/topic.h"
 #include "tests/support/child_process.h"
+#include "tests/support/percentile.h"
 #include "tests/support/test_environment.h"
 
 namespace pmesh {
@@ -76,11 +77,7 @@ double sim_time_at(const std::vector<TruthPoint>& truth, int64_t stamp_ns) {
   return t ? t->sim_time_s : -1;
 }
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return -1;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
+using pmesh::testing::percentile;
 
 std::vector<std::string> stereo_depth_argv(const std::string& domain, const std::string& robot,
                                            const std::string& calibration) {
