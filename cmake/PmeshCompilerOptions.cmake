@@ -19,5 +19,9 @@ endif()
 
 if(PMESH_SANITIZE)
   add_compile_options(-fsanitize=${PMESH_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC's flow analysis sees through ASan's instrumentation poorly: with it, libstdc++'s own
+  # std::regex compiler (used by tests) draws -Wmaybe-uninitialized on std::function members
+  # that are always set. The plain build keeps the warning, so real cases are still caught.
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=${PMESH_SANITIZE})
 endif()
