@@ -236,6 +236,7 @@ int main(int argc, char** argv) {
     spdlog::info("{}", summary.line());
     spdlog::info("{}", pmesh::sim::arcos_summary(server.stats()));
     if (camera) {
+      camera->finish();
       spdlog::info("camera: {} frames rendered ({:.1f} ms a pair), {} dropped while rendering",
                    camera->frames_rendered(), camera->mean_render_ms(), camera->frames_dropped());
       camera.reset();  // joins the worker before the publisher goes

@@ -87,6 +87,11 @@ void SimCamera::worker() {
   }
 }
 
+void SimCamera::finish() {
+  std::unique_lock lock(mutex_);
+  cv_.wait(lock, [&] { return !busy_ && !job_; });
+}
+
 uint64_t SimCamera::frames_rendered() const {
   std::lock_guard lock(mutex_);
   return rendered_;

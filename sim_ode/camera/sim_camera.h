@@ -57,6 +57,9 @@ class SimCamera {
 
   const StereoRig& rig() const { return rig_; }
   const SceneRenderer& renderer() const { return renderer_; }
+  // Waits until the frame in hand (if any) is rendered and handed to the sink, so that the
+  // counters below are final: a summary read before this can miss the last frame published.
+  void finish();
   uint64_t frames_rendered() const;
   uint64_t frames_dropped() const;
   double mean_render_ms() const;  // per pair, over the frames rendered so far

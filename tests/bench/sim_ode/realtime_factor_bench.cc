@@ -7,16 +7,20 @@
 #include <array>
 #include <chrono>
 
+#include "services/arcos/p3at.h"
 #include "sim_ode/simulation.h"
 #include "sim_ode/world_loader.h"
 
 namespace pmesh::sim {
 namespace {
 
-// Steers away from the nearer side and slows down when something is ahead.
-void drive(Simulation& sim, std::array<double, 8>& ranges) {
+using SonarRanges = std::array<double, arcos::p3at::kSonarCount>;
+
+// Steers away from the nearer side and slows down when something is ahead (the front ring,
+// 0-7; the rear ring fires too and is recorded, unused).
+void drive(Simulation& sim, SonarRanges& ranges) {
   for (const auto& f : sim.take_telemetry().sonars_fired)
-    ranges[f.index] = f.range_mm;
+    if (f.index < ranges.size()) ranges[f.index] = f.range_mm;
   const double front = std::min(ranges[3], ranges[4]);
   const double left = std::min({ranges[0], ranges[1], ranges[2]});
   const double right = std::min({ranges[5], ranges[6], ranges[7]});
@@ -36,7 +40,7 @@ void BM_CorridorRealTimeFactor(benchmark::State& state) {
   for (auto _ : state) {
     const auto started = std::chrono::steady_clock::now();
     Simulation sim(world);
-    std::array<double, 8> ranges;
+    SonarRanges ranges;
     ranges.fill(5000);
     while (sim.sim_seconds() < seconds) {
       sim.run_for(0.1);
