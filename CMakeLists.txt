@@ -29,6 +29,7 @@ add_subdirectory(idl)
 add_subdirectory(services)
 add_subdirectory(sim_ode)
 add_subdirectory(dashboard)
+add_subdirectory(deploy/experiments/probe)
 add_subdirectory(tests)
 
 pmesh_check_module_graph()

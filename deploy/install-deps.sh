@@ -25,6 +25,9 @@ PACKAGES=(
   # shell linter its test runs (systemd-analyze, for the units' test, comes with systemd where
   # there is one; the test skips without it)
   iproute2 shellcheck
+  # the QoS-loss experiment runner (deploy/experiments: Python 3, standard library only) and its
+  # plots (gnuplot without X, PNG output)
+  python3 gnuplot-nox
   # the ARCOS parser's libFuzzer targets
   clang libclang-rt-14-dev
 )
