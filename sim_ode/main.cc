@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "idl/service/data_files.h"
@@ -76,6 +77,7 @@ int main(int argc, char** argv) {
   bool headless = false;
   bool no_camera = false;
   std::string camera_encoding = "mono8";
+  int camera_quality = 85;
   std::string camera_key = "front";
   double camera_rate = 0;
   bool camera_wait = false;
@@ -114,9 +116,14 @@ int main(int argc, char** argv) {
   app.add_flag("--headless", headless,
                "accepted for compatibility: there is no GUI, the simulator is always headless");
   app.add_flag("--no-camera", no_camera, "do not render or publish the stereo camera");
-  app.add_option("--camera-encoding", camera_encoding, "StereoFrame encoding: mono8 or bgr8")
+  app.add_option("--camera-encoding", camera_encoding,
+                 "StereoFrame encoding: mono8 or bgr8 (raw rows), jpeg or png (each gray image "
+                 "compressed, as sent over a wireless link)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"mono8", "bgr8"}));
+      ->check(CLI::IsMember({"mono8", "bgr8", "jpeg", "png"}));
+  app.add_option("--camera-quality", camera_quality, "JPEG quality of --camera-encoding jpeg")
+      ->check(checked(Range::closed(1, 100)))
+      ->capture_default_str();
   app.add_option("--camera-key", camera_key, "the StereoFrame camera key")->capture_default_str();
   app.add_option("--camera-rate", camera_rate,
                  "frames per simulated second (default: the world file's, else 10)")
@@ -206,7 +213,11 @@ int main(int argc, char** argv) {
     std::unique_ptr<pmesh::sim::StereoFramePublisher> frames;
     std::unique_ptr<pmesh::sim::SimCamera> camera;
     if (!no_camera) {
-      frames = std::make_unique<pmesh::sim::StereoFramePublisher>(ctx.participant(), camera_key);
+      std::optional<pmesh::stereo::FrameCodec> codec;
+      if (camera_encoding == "jpeg" || camera_encoding == "png")
+        codec.emplace(pmesh::stereo::parse_frame_encoding(camera_encoding), camera_quality);
+      frames = std::make_unique<pmesh::sim::StereoFramePublisher>(ctx.participant(), camera_key,
+                                                                  std::move(codec));
       pmesh::sim::SimCameraOptions camera_options;
       camera_options.format = camera_encoding == "bgr8" ? pmesh::sim::PixelFormat::Bgr8
                                                         : pmesh::sim::PixelFormat::Mono8;

@@ -2,6 +2,7 @@
 
 #include <span>
 #include <stdexcept>
+#include <vector>
 
 #include "idl/runtime/idl_fields.h"
 
@@ -32,6 +33,20 @@ void fill_stereo_frame(const StereoImages& images, const std::string& camera,
 void StereoFramePublisher::publish(const StereoImages& images) {
   pmesh_StereoFrame sample{};
   fill_stereo_frame(images, camera_, sample);
+  if (codec_ && codec_->encoding() != stereo::FrameEncoding::kRaw) {
+    // Each image compressed on its own, as stereo-camera sends them; the bytes live until the
+    // write returns.
+    std::vector<uint8_t> left;
+    std::vector<uint8_t> right;
+    codec_->encode(images.left, left);
+    codec_->encode(images.right, right);
+    sample.encoding = codec_->encoding() == stereo::FrameEncoding::kJpeg ? pmesh_JPEG : pmesh_PNG;
+    sample.step = 0;
+    borrow_into(sample.left, std::span<const uint8_t>(left.data(), left.size()));
+    borrow_into(sample.right, std::span<const uint8_t>(right.data(), right.size()));
+    writer_.write(sample);
+    return;
+  }
   writer_.write(sample);
 }
 

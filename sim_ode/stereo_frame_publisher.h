@@ -1,13 +1,16 @@
 // StereoFramePublisher: the DDS side of the simulated camera: turns a rendered pair into a
-// StereoFrame sample (camera key, exposure stamp, encoding, the images borrowed, not copied) and
-// writes it with the camera-frame QoS. Thin by design; the rendering is SimCamera's.
+// StereoFrame sample (camera key, exposure stamp, encoding, the images borrowed, not copied, or
+// compressed to JPEG or PNG as a real camera on a wireless link would send them) and writes it
+// with the camera-frame QoS. Thin by design; the rendering is SimCamera's.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "StereoFrame.h"
 #include "idl/runtime/participant.h"
 #include "idl/runtime/writer.h"
+#include "services/stereo_depth/frame_codec.h"
 #include "sim_ode/camera/sim_camera.h"
 
 namespace pmesh::sim {
@@ -19,14 +22,17 @@ void fill_stereo_frame(const StereoImages& images, const std::string& camera,
 
 class StereoFramePublisher {
  public:
-  StereoFramePublisher(Participant& participant, std::string camera)
-      : writer_(participant), camera_(std::move(camera)) {}
+  // `codec`: none sends the rendered rows; a JPEG or PNG codec sends each image compressed.
+  StereoFramePublisher(Participant& participant, std::string camera,
+                       std::optional<stereo::FrameCodec> codec = std::nullopt)
+      : writer_(participant), camera_(std::move(camera)), codec_(std::move(codec)) {}
   void publish(const StereoImages& images);  // safe to call from the camera's worker thread
   const Writer<pmesh_StereoFrame>& writer() const { return writer_; }
 
  private:
   Writer<pmesh_StereoFrame> writer_;
   std::string camera_;
+  std::optional<stereo::FrameCodec> codec_;
 };
 
 }  // namespace pmesh::sim

@@ -194,6 +194,11 @@ def _log_tail(path, lines=8):
     return " | ".join(t.strip() for t in text[-lines:])
 
 
+def _append(path, text):
+    with path.open("a") as f:
+        f.write(text)
+
+
 def _launcher(tree, run_dir, *args, timeout=120):
     env = {k: v for k, v in os.environ.items()
            if k not in ("PMESH_CDDS_CONFIG", "PMESH_RUN_DIR", "PMESH_DOMAIN", "PMESH_SECURITY_DIR")}
@@ -233,7 +238,7 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
             port = PORT_BASE + d
             (run_dir / "run.profile").write_text(make_profile(spec, tree, run_dir, port))
             rc, out = _launcher(tree, run_dir, "up", str(run_dir / "run.profile"), "--domain", str(d))
-            (run_dir / "launcher.log").open("a").write(f"$ up --domain {d}\n{out}\n")
+            _append(run_dir / "launcher.log", f"$ up --domain {d}\n{out}\n")
             if rc == 0:
                 result["domain"], up_ok = d, True
                 m = re.search(r"--port (\d+)", (run_dir / "pioneer-sim.args").read_text()
@@ -290,7 +295,7 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
     finally:
         if up_ok:
             rc, out = _launcher(tree, run_dir, "down", timeout=90)
-            (run_dir / "launcher.log").open("a").write(f"$ down\n{out}\n")
+            _append(run_dir / "launcher.log", f"$ down\n{out}\n")
         result["wall_s"] = round(time.monotonic() - started, 1)
         summary = [l for l in _log_tail(run_dir / "pioneer-sim.log", 40).split(" | ") if "summary" in l.lower()]
         result["sim_summary"] = summary[-1] if summary else ""

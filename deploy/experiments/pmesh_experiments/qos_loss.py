@@ -431,6 +431,7 @@ def main(argv):
     src.add_argument("--config", help="a JSON sweep file (the presets show the keys)")
     ap.add_argument("--out", help="the sweep's folder (default build/experiments/qos-loss-PRESET)")
     ap.add_argument("--resume", action="store_true", help="continue the sweep in --out")
+    ap.add_argument("--fresh", action="store_true", help="delete a sweep already in --out first")
     ap.add_argument("--retry-failed", action="store_true", help="with --resume: run failed runs again")
     ap.add_argument("--report-only", action="store_true", help="only redo CSV, summary, plots, report")
     ap.add_argument("--list", action="store_true", help="print the planned runs and exit")
@@ -453,6 +454,15 @@ def main(argv):
     if any(ch.isspace() for ch in str(out)):
         print(f"qos-loss: error: --out {out}: no blanks in the path (profiles split on them)", file=sys.stderr)
         return 2
+    if a.fresh and a.resume:
+        print("qos-loss: error: --fresh and --resume contradict each other", file=sys.stderr)
+        return 2
+    if a.fresh and out.exists():
+        if not (out / "plan.json").exists() and any(out.iterdir()):
+            print(f"qos-loss: error: --fresh: {out} is not a sweep folder; not deleting it",
+                  file=sys.stderr)
+            return 2
+        shutil.rmtree(out)
     if a.list:
         for s in specs:
             print(s.run_id, json.dumps(s.params))

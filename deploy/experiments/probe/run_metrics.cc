@@ -5,8 +5,9 @@
 namespace pmesh::probe {
 
 void RunMetrics::Dwell::at(int64_t now_ns, int new_state, bool counting) {
-  if (counting && state >= 0 && last_ns != 0 && now_ns > last_ns) ns[state] += now_ns - last_ns;
+  if (counting && state >= 0 && timed && now_ns > last_ns) ns[state] += now_ns - last_ns;
   last_ns = now_ns;
+  timed = true;
   state = new_state;
 }
 
@@ -26,7 +27,9 @@ void RunMetrics::on_truth(const TruthSample& s) {
     min_clearance_ = s.clearance_m;
     // The dwell clocks start now, in the state they were last seen in.
     modes_.last_ns = s.received_ns;
+    modes_.timed = true;
     timeout_.last_ns = s.received_ns;
+    timeout_.timed = true;
   }
   ++truth_samples_;
   last_sim_s_ = s.sim_time_s;

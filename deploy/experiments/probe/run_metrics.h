@@ -88,6 +88,7 @@ class RunMetrics {
   // Time spent in a state, integrated over the wall clock between consecutive samples.
   struct Dwell {
     int64_t last_ns = 0;
+    bool timed = false;  // last_ns holds a time
     int state = -1;
     std::map<int, int64_t> ns;
     void at(int64_t now_ns, int new_state, bool counting);

@@ -6,7 +6,7 @@ pmesh_add_integration_test(hardening_flags_test
   LIBS pmesh_validation
   TIMEOUT 600)
 add_dependencies(hardening_flags_test pioneer-sim sip-bridge fuzzy-controller pioneer-dashboard
-                 pmesh-topic)
+                 pmesh-topic pmesh-probe)
 if(TARGET stereo-depth)
   add_dependencies(hardening_flags_test stereo-depth stereo-calibrate stereo-accuracy)
 endif()

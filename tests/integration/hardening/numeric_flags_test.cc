@@ -48,6 +48,7 @@ const std::vector<Program>& programs() {
       {"pmesh-topic", {"pub", "WheelCommand", "{}"}},
       {"pmesh-topic", {"echo", "SonarScan"}},
       {"pmesh-topic", {"hz", "SonarScan"}},
+      {"pmesh-probe", {}},
   };
   return list;
 }
