@@ -34,12 +34,12 @@ def line_plot(out_dir, name, title, xlabel, ylabel, series, yrange=None):
     blocks, plots = [], []
     for k, (label, points) in enumerate(series.items()):
         rows = [f"{x:g} {m:g} {lo:g} {hi:g}" for x, m, lo, hi in sorted(points) if m is not None]
-        blocks.append(f"# {label}\n" + "\n".join(rows) + "\n\n")
+        blocks.append(f"# {label}\n" + "\n".join(rows) + "\n\n\n")  # two blank lines: a new index
         plots.append(f"'{name}.dat' index {k} using 1:2:3:4 with yerrorlines lw 2 pt 7 "
                      f"title '{label}'")
     (out_dir / f"{name}.dat").write_text("".join(blocks))
     yr = f"set yrange [{yrange[0]}:{yrange[1]}]\n" if yrange else "set yrange [0:*]\n"
-    script = (f"set terminal {_terminal()} size 900,560\nset output '{name}.png'\n"
+    script = (f"set terminal {_terminal()} size 900,560 noenhanced\nset output '{name}.png'\n"
               f"set title '{title}'\nset xlabel '{xlabel}'\nset ylabel '{ylabel}'\n"
               "set grid\nset key outside right top\nset offsets 2, 2, 0, 0\n" + yr +
               "plot " + ", \\\n     ".join(plots) + "\n")
@@ -72,7 +72,7 @@ def trajectory_plot(out_dir, name, title, runs):
             (out_dir / f"{name}_{k}_hits.csv").write_text("\n".join(hits) + "\n")
             plots.append(f"'{name}_{k}_hits.csv' using 1:2 with points pt 2 ps 2 lw 2 "
                          "lc rgb 'red' notitle")
-    script = (f"set terminal {_terminal()} size 800,800\nset output '{name}.png'\n"
+    script = (f"set terminal {_terminal()} size 800,800 noenhanced\nset output '{name}.png'\n"
               "set datafile separator ','\nset size ratio -1\nset grid\n"
               f"set title '{title} (red x: a collision)'\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
               "set key below\nplot " + ", \\\n     ".join(plots) + "\n")

@@ -51,7 +51,7 @@ PRESETS_DIR = Path(__file__).resolve().parents[1] / "presets" / "qos-loss"
 MEASUREMENT_FLAGS = {"pioneer-sim": ["--qos", "SimTruth:depth=100"],
                      "fuzzy-controller": ["--qos", "ControllerTrace:depth=100"]}
 
-CONFIG_KEYS = {"name", "description", "worlds", "duration_s", "warmup_s", "speed", "seeds",
+CONFIG_KEYS = {"name", "description", "camera", "worlds", "duration_s", "warmup_s", "speed", "seeds",
                "loss_pct", "links", "profiles", "encodings", "flags", "checks", "domain_base",
                "domain_count"}
 
@@ -90,6 +90,9 @@ def validate_config(c, where="config"):
     c.setdefault("checks", [])
     c.setdefault("domain_base", 215)
     c.setdefault("domain_count", 16)
+    c.setdefault("camera", True)
+    if not isinstance(c["camera"], bool):
+        bad("camera: true or false")
     if "duration_s" not in c or "loss_pct" not in c:
         bad("needs duration_s and loss_pct")
 
@@ -117,6 +120,8 @@ def validate_config(c, where="config"):
     for link in c["links"]:
         if link not in LINKS:
             bad(f"links: unknown link {link!r} (one of {', '.join(LINKS)})")
+        if not c["camera"] and link != "command":
+            bad(f"links: {link} needs the camera (without it only the command link is lossy)")
     for e in c["encodings"]:
         if e not in ENCODINGS:
             bad(f"encodings: unknown encoding {e!r} (one of {', '.join(ENCODINGS)})")
@@ -161,7 +166,7 @@ def build_specs(c, tree):
                             specs.append(RunSpec(
                                 run_id=rid, world=world, duration_s=float(c["duration_s"]),
                                 seed=seed, warmup_s=float(c["warmup_s"]), speed=float(c["speed"]),
-                                camera_encoding=enc,
+                                camera=c["camera"], camera_encoding=enc,
                                 qos=[f"{t}:{settings}" for t in topics] if settings else [],
                                 loss={p: loss / 100.0 for p in processes}, flags=flags,
                                 params={"loss_pct": loss, "profile": prof, "link": link,
@@ -474,7 +479,8 @@ def main(argv):
           f"load average {os.getloadavg()[0]:.2f}")
     if not a.report_only:
         try:
-            tree.check()
+            needed = mesh_run.MESH_PROCESSES + (mesh_run.PROBE, "pmesh-topic")
+            tree.check([p for p in needed if c["camera"] or p != "stereo-depth"])
             if "jpeg" in c["encodings"] or "png" in c["encodings"]:
                 help_text = subprocess.run([str(tree.bin_dir / "pioneer-sim"), "--help"],
                                            stdout=subprocess.PIPE, text=True).stdout
