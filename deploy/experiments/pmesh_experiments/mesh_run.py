@@ -7,9 +7,11 @@ extra flags, and pmesh-probe started first. The run ends when the probe has meas
 then `pioneer-mesh down` stops the robot first and the rest after it.
 """
 
+import contextlib
 import json
 import os
 import re
+import signal
 import subprocess
 import time
 from dataclasses import dataclass, field, asdict
@@ -194,6 +196,22 @@ def _log_tail(path, lines=8):
     return " | ".join(t.strip() for t in text[-lines:])
 
 
+@contextlib.contextmanager
+def _signals_deferred():
+    """SIGINT and SIGTERM held back while the block runs (stopping a run's mesh must not itself
+    be interrupted: a killed `down` would leave the mesh running); raised after it."""
+    caught = []
+    handler = lambda signum, frame: caught.append(signum)  # noqa: E731
+    old = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
+        if caught:
+            raise KeyboardInterrupt
+
+
 def _append(path, text):
     with path.open("a") as f:
         f.write(text)
@@ -237,10 +255,12 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
         for d in candidates:
             port = PORT_BASE + d
             (run_dir / "run.profile").write_text(make_profile(spec, tree, run_dir, port))
-            rc, out = _launcher(tree, run_dir, "up", str(run_dir / "run.profile"), "--domain", str(d))
-            _append(run_dir / "launcher.log", f"$ up --domain {d}\n{out}\n")
+            with _signals_deferred():  # an interrupted `up` would leave half a mesh running
+                rc, out = _launcher(tree, run_dir, "up", str(run_dir / "run.profile"), "--domain", str(d))
+                _append(run_dir / "launcher.log", f"$ up --domain {d}\n{out}\n")
+                if rc == 0:
+                    result["domain"], up_ok = d, True
             if rc == 0:
-                result["domain"], up_ok = d, True
                 m = re.search(r"--port (\d+)", (run_dir / "pioneer-sim.args").read_text()
                               if (run_dir / "pioneer-sim.args").exists() else "")
                 result["port"] = int(m.group(1)) if m else port
@@ -293,10 +313,12 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
             result["status"] = "ok"
         return result
     finally:
-        if up_ok:
-            rc, out = _launcher(tree, run_dir, "down", timeout=90)
-            _append(run_dir / "launcher.log", f"$ down\n{out}\n")
-        result["wall_s"] = round(time.monotonic() - started, 1)
-        summary = [l for l in _log_tail(run_dir / "pioneer-sim.log", 40).split(" | ") if "summary" in l.lower()]
-        result["sim_summary"] = summary[-1] if summary else ""
-        (run_dir / "result.json").write_text(json.dumps(result, indent=1) + "\n")
+        with _signals_deferred():
+            if up_ok:
+                rc, out = _launcher(tree, run_dir, "down", timeout=90)
+                _append(run_dir / "launcher.log", f"$ down\n{out}\n")
+            result["wall_s"] = round(time.monotonic() - started, 1)
+            summary = [l for l in _log_tail(run_dir / "pioneer-sim.log", 40).split(" | ")
+                       if "summary" in l.lower()]
+            result["sim_summary"] = summary[-1] if summary else ""
+            (run_dir / "result.json").write_text(json.dumps(result, indent=1) + "\n")

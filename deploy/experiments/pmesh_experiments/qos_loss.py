@@ -11,6 +11,7 @@ import json
 import math
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -443,6 +444,12 @@ def main(argv):
     ap.add_argument("--domain-base", type=int, help="first DDS domain of the runs (default 215)")
     ap.add_argument("--domain-count", type=int, help="domains cycled through (default 16)")
     a = ap.parse_args(argv)
+    # Ctrl-C and SIGTERM (a CI timeout) stop the current run's mesh and write what was measured,
+    # also when started in the background, where SIGINT comes ignored.
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+    signal.signal(signal.SIGINT, interrupt)
+    signal.signal(signal.SIGTERM, interrupt)
     try:
         c = load_config(a.preset, a.config)
         if a.domain_base is not None:
