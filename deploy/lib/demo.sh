@@ -30,14 +30,31 @@ cmd_demo() {
     "$BIN/pioneer-dashboard" "${COMMON_FLAGS[@]}" --log-file "$RUN_DIR/pioneer-dashboard.log" || true
   else
     say "running $duration simulated seconds without a terminal (logs in $RUN_DIR)"
+    # The stereo figures come from the mesh's own topics: pmesh-probe watches the whole run
+    # (window from the first SimTruth) and prints them when stopped.
+    local probe_pid=""
+    if [[ -x "$BIN/pmesh-probe" ]]; then
+      mesh_common_flags
+      "$BIN/pmesh-probe" "${COMMON_FLAGS[@]}" --out "$RUN_DIR/probe.json" --warmup 0 \
+        --duration "$duration" >"$RUN_DIR/pmesh-probe.log" 2>&1 &
+      probe_pid=$!
+    fi
     local pid
     pid="$(svc_pid pioneer-sim 2>/dev/null)"
     while [[ -n "$pid" ]] && kill -0 "$pid" 2>/dev/null; do sleep 0.5; done
+    if [[ -n "$probe_pid" ]]; then
+      kill -TERM "$probe_pid" 2>/dev/null || true
+      wait "$probe_pid" 2>/dev/null || true
+    fi
   fi
   cmd_down
   trap - EXIT
   say "summary:"
   grep -h -i "summary" "$RUN_DIR/pioneer-sim.log" | tail -1 | sed 's/^/  /' || say "  (pioneer-sim printed no summary; see $RUN_DIR/pioneer-sim.log)"
+  if [[ -f "$RUN_DIR/pmesh-probe.log" ]]; then
+    grep -h "stereo summary:" "$RUN_DIR/pmesh-probe.log" | tail -1 | sed 's/^.*stereo summary: /  stereo: /' ||
+      say "  (pmesh-probe printed no stereo summary; see $RUN_DIR/pmesh-probe.log)"
+  fi
   [[ -f "$RUN_DIR/trajectory.png" ]] && say "trajectory picture: $RUN_DIR/trajectory.png"
   return 0
 }

@@ -1,8 +1,9 @@
 # deploy/experiments/probe: pmesh-probe, the QoS-loss experiments' measuring program.
-#   pmesh_probe_core  RunMetrics, LinkStats, the metrics JSON: no DDS, unit-tested alone
+#   pmesh_probe_core  RunMetrics, LinkStats, StereoAgreement, the metrics JSON: no DDS,
+#                     unit-tested alone
 #   pmesh_probe_dds   the thin DDS adapter feeding RunMetrics from the mesh's topics
 #   pmesh-probe       the program
-add_library(pmesh_probe_core STATIC link_stats.cc run_metrics.cc metrics_json.cc)
+add_library(pmesh_probe_core STATIC link_stats.cc run_metrics.cc metrics_json.cc stereo_agreement.cc)
 pmesh_export_headers(pmesh_probe_core CORE)
 
 add_library(pmesh_probe_dds STATIC probe_adapter.cc)

@@ -118,6 +118,17 @@ int main(int argc, char** argv) {
       pmesh::probe::write_file_atomically(options.progress, to_json(summary));
     spdlog::info("metrics written to {} ({} simulated s measured{})", options.out,
                  summary.measured_sim_s, summary.complete ? "" : ", incomplete");
+    // The stereo figures in words, for the demo's summary (deploy/lib/demo.sh prints this line).
+    const auto frames = summary.links.find("StereoFrame");
+    const pmesh::probe::StereoAgreementSummary& st = summary.stereo;
+    spdlog::info(
+        "stereo summary: {} frames published, {} received here; {} StereoObstacle received "
+        "({} with a distance, {} too near); front distance error against the truth over {} "
+        "results: median {:.3f} m, p95 {:.3f} m; {:.1f} % of {} controller steps used stereo",
+        frames == summary.links.end() ? 0 : frames->second.written,
+        frames == summary.links.end() ? 0 : frames->second.received, st.results, st.with_distance,
+        st.too_near, st.paired, st.error_median_m, st.error_p95_m, 100 * st.stereo_step_share,
+        st.steps);
     return 0;
   });
 }

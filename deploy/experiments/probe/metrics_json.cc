@@ -44,6 +44,22 @@ std::string link_json(const LinkSummary& l) {
   return out;
 }
 
+std::string stereo_json(const StereoAgreementSummary& s) {
+  std::string out = "{";
+  field(out, "results", number(s.results));
+  field(out, "with_distance", number(s.with_distance));
+  field(out, "too_near", number(s.too_near));
+  field(out, "paired", number(s.paired));
+  field(out, "truth_clear", number(s.truth_clear));
+  field(out, "error_median_m", number(s.error_median_m));
+  field(out, "error_p95_m", number(s.error_p95_m));
+  field(out, "steps", number(s.steps));
+  field(out, "stereo_steps", number(s.stereo_steps));
+  field(out, "stereo_step_share", number(s.stereo_step_share), true);
+  out += "}";
+  return out;
+}
+
 }  // namespace
 
 std::string to_json(const RunSummary& s) {
@@ -64,6 +80,9 @@ std::string to_json(const RunSummary& s) {
   field(out, "time_emergency_s", number(s.time_emergency_s));
   field(out, "time_command_timeout_s", number(s.time_command_timeout_s));
   field(out, "traces", number(s.traces));
+  out += "\"stereo\": ";
+  out += stereo_json(s.stereo);
+  out += ", ";
   out += "\"links\": {";
   bool first = true;
   for (const auto& [name, link] : s.links) {

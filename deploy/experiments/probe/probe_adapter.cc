@@ -48,7 +48,10 @@ TruthSample from_idl(const pmesh_SimTruth& t, int64_t received_ns) {
                      .clearance_m = t.clearance_m,
                      .distance_travelled_m = t.distance_travelled_m,
                      .collision_count = t.collision_count,
-                     .received_ns = received_ns};
+                     .received_ns = received_ns,
+                     .stamp_ns = t.stamp_ns,
+                     .front_obstacle = t.front_obstacle,
+                     .front_distance_m = t.front_distance_m};
 }
 
 }  // namespace
@@ -68,20 +71,31 @@ ProbeAdapter::ProbeAdapter(Participant& participant, RunMetrics& metrics, TruthT
 }
 
 template <typename T>
-void ProbeAdapter::attach_link(Executor& executor, Reader<T>& reader) {
-  executor.add_reader(reader, [this](const T& sample, const dds_sample_info_t& info) {
-    metrics_.on_link(std::string(TopicTraits<T>::name),
-                     LinkSample{.writer = info.publication_handle,
-                                .seq = sample.seq,
-                                .stamp_ns = sample.stamp_ns,
-                                .received_ns = now_ns(),
-                                .bytes = payload_bytes(sample)});
-  });
+void ProbeAdapter::attach_link(Executor& executor, Reader<T>& reader,
+                               std::function<void(const T&, int64_t)> also) {
+  executor.add_reader(
+      reader, [this, also = std::move(also)](const T& sample, const dds_sample_info_t& info) {
+        const int64_t received_ns = now_ns();
+        metrics_.on_link(std::string(TopicTraits<T>::name),
+                         LinkSample{.writer = info.publication_handle,
+                                    .seq = sample.seq,
+                                    .stamp_ns = sample.stamp_ns,
+                                    .received_ns = received_ns,
+                                    .bytes = payload_bytes(sample)});
+        if (also) also(sample, received_ns);
+      });
 }
 
 void ProbeAdapter::attach(Executor& executor) {
   attach_link(executor, frames_);
-  attach_link(executor, obstacles_);
+  attach_link<pmesh_StereoObstacle>(executor, obstacles_,
+                                    [this](const pmesh_StereoObstacle& o, int64_t received_ns) {
+                                      metrics_.on_stereo_result({.stamp_ns = o.stamp_ns,
+                                                                 .obstacle = o.obstacle,
+                                                                 .too_near = o.too_near,
+                                                                 .distance_m = o.front_distance_m},
+                                                                received_ns);
+                                    });
   attach_link(executor, commands_);
   attach_link(executor, sonar_);
   executor.add_reader(truth_, [this](const pmesh_SimTruth& t, const dds_sample_info_t&) {
@@ -90,7 +104,9 @@ void ProbeAdapter::attach(Executor& executor) {
     if (tap_) tap_(s);
   });
   executor.add_reader(traces_, [this](const pmesh_ControllerTrace& t, const dds_sample_info_t&) {
-    metrics_.on_trace(TraceSample{.mode = mode_of(t.mode), .received_ns = now_ns()});
+    metrics_.on_trace(TraceSample{.mode = mode_of(t.mode),
+                                  .received_ns = now_ns(),
+                                  .front_from_stereo = t.front_source == pmesh_SOURCE_STEREO});
   });
   executor.add_reader(states_, [this](const pmesh_RobotState& s, const dds_sample_info_t&) {
     metrics_.on_bridge(BridgeSample{.command_timeout = s.command_timeout, .received_ns = now_ns()});

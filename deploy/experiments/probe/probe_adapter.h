@@ -31,8 +31,10 @@ class ProbeAdapter {
   void update_counters();
 
  private:
+  // Counts the topic's samples as a link; `also` sees each sample too (the stereo results).
   template <typename T>
-  void attach_link(Executor& executor, Reader<T>& reader);
+  void attach_link(Executor& executor, Reader<T>& reader,
+                   std::function<void(const T&, int64_t received_ns)> also = {});
 
   RunMetrics& metrics_;
   TruthTap tap_;

@@ -37,6 +37,7 @@ void RunMetrics::on_truth(const TruthSample& s) {
   collisions_ = s.collision_count;
   distance_ = s.distance_travelled_m;
   min_clearance_ = std::min(min_clearance_, s.clearance_m);
+  stereo_.on_truth({s.stamp_ns, s.front_obstacle, s.front_distance_m});
   if (s.sim_time_s - open_sim_s_ >= config_.duration_s) {
     complete_ = true;
     close_ns_ = s.received_ns;
@@ -47,7 +48,10 @@ void RunMetrics::on_truth(const TruthSample& s) {
 
 void RunMetrics::on_trace(const TraceSample& s) {
   if (complete_) return;
-  if (open_) ++traces_;
+  if (open_) {
+    ++traces_;
+    stereo_.on_step(s.front_from_stereo);
+  }
   modes_.at(s.received_ns, static_cast<int>(s.mode), open_);
 }
 
@@ -63,6 +67,10 @@ void RunMetrics::on_link(const std::string& topic, const LinkSample& s) {
   } else if (in_window(s.received_ns)) {
     link.add(s);
   }
+}
+
+void RunMetrics::on_stereo_result(const StereoResultSample& s, int64_t received_ns) {
+  if (in_window(received_ns)) stereo_.on_result(s);
 }
 
 void RunMetrics::on_deadline_count(const std::string& topic, uint64_t cumulative) {
@@ -112,6 +120,9 @@ RunSummary RunMetrics::summary() const {
   r.traces = traces_;
   for (const auto& [name, link] : links_)
     r.links[name] = link.summary();
+  StereoAgreement stereo = stereo_;
+  stereo.finish();
+  r.stereo = stereo.summary();
   return r;
 }
 

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "deploy/experiments/probe/link_stats.h"
+#include "deploy/experiments/probe/stereo_agreement.h"
 
 namespace pmesh::probe {
 
@@ -25,6 +26,9 @@ struct TruthSample {
   double distance_travelled_m = 0;
   uint32_t collision_count = 0;  // cumulative since the simulation started
   int64_t received_ns = 0;
+  int64_t stamp_ns = 0;         // the simulator's stamp (the clock of the camera's exposures)
+  bool front_obstacle = false;  // the true front region holds an obstacle
+  double front_distance_m = 0;  // forward distance to it
 };
 
 enum class ControlMode { kNormal, kDegraded, kStopped, kEmergency };
@@ -32,6 +36,7 @@ enum class ControlMode { kNormal, kDegraded, kStopped, kEmergency };
 struct TraceSample {
   ControlMode mode = ControlMode::kNormal;
   int64_t received_ns = 0;
+  bool front_from_stereo = false;  // the step's front distance came from stereo
 };
 
 struct BridgeSample {
@@ -66,6 +71,7 @@ struct RunSummary {
   double time_command_timeout_s = 0;  // the bridge stopped the robot: no fresh WheelCommand
   uint64_t traces = 0;
   std::map<std::string, LinkSummary> links;
+  StereoAgreementSummary stereo;  // the stereo front distance against the truth, in the window
 };
 
 class RunMetrics {
@@ -76,6 +82,7 @@ class RunMetrics {
   void on_trace(const TraceSample& s);
   void on_bridge(const BridgeSample& s);
   void on_link(const std::string& topic, const LinkSample& s);
+  void on_stereo_result(const StereoResultSample& s, int64_t received_ns);
   void on_deadline_count(const std::string& topic, uint64_t cumulative);
   // A topic reported even when nothing of it arrives.
   void expect_link(const std::string& topic) { links_[topic]; }
@@ -114,6 +121,7 @@ class RunMetrics {
   Dwell modes_;
   Dwell timeout_;
   std::map<std::string, LinkStats> links_;
+  StereoAgreement stereo_;
 };
 
 }  // namespace pmesh::probe

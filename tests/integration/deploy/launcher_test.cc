@@ -233,6 +233,9 @@ TEST(Launcher, DemoWithoutATerminalRunsAndSummarises) {
   EXPECT_EQ(demo.exit_code, 0) << demo.out << demo.err;
   EXPECT_TRUE(contains(demo.out, "summary:")) << demo.out;
   EXPECT_TRUE(contains(demo.out, "collisions 0")) << demo.out;
+  // The stereo figures, from pmesh-probe on the mesh's topics.
+  EXPECT_TRUE(contains(demo.out, "stereo: ")) << demo.out;
+  EXPECT_TRUE(contains(demo.out, "controller steps used stereo")) << demo.out;
   EXPECT_TRUE(std::filesystem::exists(dir + "/trajectory.png")) << demo.out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/sip-bridge.pid")) << "demo left the mesh up";
 }

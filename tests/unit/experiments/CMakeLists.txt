@@ -1,5 +1,5 @@
 pmesh_add_unit_test(probe_metrics_test
-  SOURCES link_stats_test.cc run_metrics_test.cc
+  SOURCES link_stats_test.cc run_metrics_test.cc stereo_agreement_test.cc
   LIBS pmesh_probe_core)
 
 # The experiment runner's own logic (deploy/experiments, Python): configs, Cyclone files,
