@@ -25,32 +25,6 @@ bool distinct(float best, float runner_up, float margin_percent) {
   return (1 - runner_up) > (1 - best) * (1 + 0.01f * margin_percent) + 1e-4f;
 }
 
-// The best of `count` scores outside the peak at k: the peak is k's neighbours and, beyond them,
-// the run over which the score keeps falling. -2 when nothing is left outside it. Overwrites the
-// peak's scores (scratch by then).
-float runner_up(float* s, int count, int k) {
-  int a = k - 1, b = k + 1;
-  while (a > 0 && s[a - 1] <= s[a])
-    --a;
-  while (b < count - 1 && s[b + 1] <= s[b])
-    ++b;
-  for (int i = std::max(a, 0); i <= std::min(b, count - 1); ++i)
-    s[i] = -2;
-  // Eight running maxima side by side, as the argmax does: this loop vectorises.
-  float lanes[8] = {-2, -2, -2, -2, -2, -2, -2, -2};
-  int i = 0;
-  for (; i + 8 <= count; i += 8) {
-    for (int j = 0; j < 8; ++j)
-      lanes[j] = lanes[j] < s[i + j] ? s[i + j] : lanes[j];
-  }
-  float r = -2;
-  for (; i < count; ++i)
-    r = r < s[i] ? s[i] : r;
-  for (const float l : lanes)
-    r = r < l ? l : r;
-  return r;
-}
-
 }  // namespace
 
 // One image prepared for matching: its pixels as 16-bit pairs (see internal/matcher_kernels.h) in
@@ -169,21 +143,28 @@ struct WindowMatcher::Level {
   }
 };
 
-// Per coarse pixel, the best few coarse disparities, valid for the frame in `stamp`.
+// Per coarse pixel, the best few coarse disparities of this frame.
+//
+// A row's entries are reset the first time the frame touches the row (row_stamp), not checked
+// one by one against a frame stamp: the whole cache (hundreds of KB) has left the CPU's caches
+// by the next frame, and a per-entry stamp made the first look-up of every entry a memory miss
+// (the hottest instruction of the matcher). Resetting a row is one short sequential write that
+// leaves the row's entries in the cache for the look-ups that follow.
 struct WindowMatcher::CoarseCache {
-  // One entry per coarse pixel, everything a lookup needs in 8 bytes (one cache line touched);
-  // more than one candidate per pixel lives in `more`.
+  // One entry per coarse pixel, everything a lookup needs in 4 bytes; more than one candidate per
+  // pixel lives in `more`.
+  static constexpr uint8_t kUnset = 0xff;  // count of an entry not computed this frame
   struct Entry {
-    uint32_t stamp = 0;       // the frame it was computed in; 0 never
     int16_t best = 0;         // the best coarse disparity
-    uint8_t count = 0;        // candidates found (0: none, a flat window)
+    uint8_t count = kUnset;   // candidates found (0: none, a flat window)
     uint8_t flags = kUnique;  // kUnique, kConfident
   };
   int width = 0;
   int height = 0;
   int slots = 0;
   std::vector<Entry> entries;
-  std::vector<int16_t> more;  // slots > 1: `slots` candidates per pixel, best first
+  std::vector<uint32_t> row_stamp;  // the frame each row was last reset in; 0 never
+  std::vector<int16_t> more;        // slots > 1: `slots` candidates per pixel, best first
 
   void resize(int w, int h, int m) {
     if (w == width && h == height && m == slots) return;
@@ -191,7 +172,18 @@ struct WindowMatcher::CoarseCache {
     height = h;
     slots = m;
     entries.assign(static_cast<std::size_t>(w) * h, Entry{});
+    row_stamp.assign(static_cast<std::size_t>(h), 0);
     more.assign(m > 1 ? static_cast<std::size_t>(w) * h * m : 0, 0);
+  }
+
+  // The entry of (xc, yc), its row reset first when this frame has not touched it yet.
+  Entry& at(int xc, int yc, uint32_t frame) {
+    Entry* row = &entries[static_cast<std::size_t>(yc) * width];
+    if (row_stamp[yc] != frame) {
+      std::fill(row, row + width, Entry{});
+      row_stamp[yc] = frame;
+    }
+    return row[xc];
   }
 };
 
@@ -242,12 +234,9 @@ void WindowMatcher::set_images(const cv::Mat& left, const cv::Mat& right) {
   }
 }
 
-bool WindowMatcher::is_unique(float* s, int count, int k) const {
-  if (options_.uniqueness <= 0) return true;
-  const float best = s[k];
-  const float other = runner_up(s, count, k);
-  if (other <= -2) return true;
-  return distinct(best, other, options_.uniqueness);
+bool WindowMatcher::is_unique(float best, float runner_up) const {
+  if (options_.uniqueness <= 0 || runner_up <= -2) return true;
+  return distinct(best, runner_up, options_.uniqueness);
 }
 
 void WindowMatcher::coarse_candidates(const Level& source, const Level& target, CoarseCache& cache,
@@ -262,8 +251,8 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   const int h = source.h;
   if (xc < h || yc < h || xc >= source.width - h || yc >= source.height - h) return;
   const std::size_t idx = static_cast<std::size_t>(yc) * cache.width + xc;
-  CoarseCache::Entry& entry = cache.entries[idx];
-  if (entry.stamp == frame_) {
+  CoarseCache::Entry& entry = cache.at(xc, yc, frame_);
+  if (entry.count != CoarseCache::kUnset) {
     count = entry.count;
     if (flags != nullptr) *flags = entry.flags;
     if (cache.slots == 1) {
@@ -274,7 +263,6 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
     }
     return;
   }
-  entry.stamp = frame_;
   entry.count = 0;
   entry.flags = kUnique;
   internal::CandidateRun run;
@@ -291,18 +279,22 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   if (jhi < jlo) return;
   const int k_count = jhi - jlo + 1;
   target.candidates_at(yc, jlo, k_count, run);
+  // The search back (reverse) never asks whether its match is unique.
+  const bool test_unique = forward && options_.uniqueness > 0;
+  run.runner_up = test_unique;
   float* s = scores_.data();
   const int slots = cache.slots;
   if (slots == 1) {
-    // The global maximum is the best local maximum: a plain argmax.
+    // The global maximum is the best local maximum: a plain argmax, the runner-up in the same call.
     const internal::BestCandidate c = kernel_.best(run, dots_.data(), s);
     const int j = jlo + c.k;
     out[0] = forward ? xc - j : j - xc;
     count = 1;
     entry.best = static_cast<int16_t>(out[0]);
     entry.count = 1;
-    entry.flags = static_cast<uint8_t>((is_unique(s, k_count, c.k) ? kUnique : 0) |
-                                       (c.score >= options_.threshold ? kConfident : 0));
+    entry.flags =
+        static_cast<uint8_t>((!test_unique || is_unique(c.score, c.runner_up) ? kUnique : 0) |
+                             (c.score >= options_.threshold ? kConfident : 0));
     if (flags != nullptr) *flags = entry.flags;
     return;
   }
@@ -336,8 +328,9 @@ void WindowMatcher::coarse_candidates(const Level& source, const Level& target, 
   if (n > 0) {
     const int k = (forward ? xc - out[0] : xc + out[0]) - jlo;
     const bool confident = best[0] >= options_.threshold;
-    entry.flags = static_cast<uint8_t>((is_unique(s, k_count, k) ? kUnique : 0) |
-                                       (confident ? kConfident : 0));
+    const bool unique =
+        !test_unique || is_unique(s[k], internal::runner_up_reference(s, k_count, k));
+    entry.flags = static_cast<uint8_t>((unique ? kUnique : 0) | (confident ? kConfident : 0));
   }
   if (flags != nullptr) *flags = entry.flags;
 }
@@ -380,12 +373,12 @@ bool WindowMatcher::search(const Level& source, const Level& target, const Level
     jhi = std::min(jhi, target.width - 1 - h);
     if (jhi < jlo) return;
     target.candidates_at(y, jlo, jhi - jlo + 1, run);
-    const int count = jhi - jlo + 1;
+    run.runner_up = test_unique;
     const internal::BestCandidate c = kernel_.best(run, dots_.data(), s);
     if (test_unique) {
       // Across runs (several coarse candidates), another run's best is a competitor unless it is
       // the best's neighbour.
-      const float run_second = runner_up(s, count, c.k);
+      const float run_second = c.runner_up;
       if (c.score > best) {
         const bool far = best_j >= 0 && std::abs(best_j - (jlo + c.k)) > 1;
         second = std::max(run_second, far ? best : second);

@@ -139,8 +139,8 @@ class WindowMatcher {
   static constexpr int kUnique = 1, kConfident = 2;
   void coarse_candidates(const Level& source, const Level& target, CoarseCache& cache, int x, int y,
                          bool forward, const int*& candidates, int& count, int* flags = nullptr);
-  // The uniqueness test on the best of `count` scores `s`, at position `k` (overwrites s).
-  bool is_unique(float* s, int count, int k) const;
+  // The uniqueness test on a best score and its runner-up (-2: none).
+  bool is_unique(float best, float runner_up) const;
 
   MatcherOptions options_;
   const internal::MatcherKernels& kernel_;

@@ -52,11 +52,20 @@ inline void cosines_from_dots(const pmesh::stereo::internal::CandidateRun& run,
 // the obvious loop with a strict `>`, without its serial compare-and-branch chain).
 inline int first_argmax(float* s, int count);
 
-inline pmesh::stereo::internal::BestCandidate best_from_scores(int count, float* s) {
+// Each kernel's file defines peak_runner_up(s, count, k): runner_up_reference's answer, reading
+// s[0 .. round_up(count, 8) + 8) (the values past `count` are ignored).
+inline float peak_runner_up(const float* s, int count, int k);
+
+// The best candidate, and the runner-up from the same scores while they are still in the cache
+// (no second call, no copy).
+inline pmesh::stereo::internal::BestCandidate best_from_scores(
+    const pmesh::stereo::internal::CandidateRun& run, float* s) {
+  const int count = run.count;
   pmesh::stereo::internal::BestCandidate b;
   b.k = first_argmax(s, count);
   b.score = s[b.k];
   if (b.k > 0) b.before = s[b.k - 1];
   if (b.k + 1 < count) b.after = s[b.k + 1];
+  if (run.runner_up) b.runner_up = peak_runner_up(s, count, b.k);
   return b;
 }

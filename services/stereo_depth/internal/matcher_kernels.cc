@@ -2,6 +2,7 @@
 
 #include <opencv2/core/hal/intrin.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -31,7 +32,45 @@ inline int first_argmax(float* s, int count) {
     ++i;
   return i;
 }
+
+// The peak's bounds by the definition's walk, then the two maxima outside it in running lanes.
+inline float peak_runner_up(const float* s, int count, int k) {
+  int a = k - 1, b = k + 1;
+  while (a > 0 && s[a - 1] <= s[a])
+    --a;
+  while (b < count - 1 && s[b + 1] <= s[b])
+    ++b;
+  float lanes[8] = {-2, -2, -2, -2, -2, -2, -2, -2};
+  auto lane_max = [&](int from, int to) {  // [from, to)
+    int i = from;
+    for (; i + 8 <= to; i += 8) {
+      for (int j = 0; j < 8; ++j)
+        lanes[j] = lanes[j] < s[i + j] ? s[i + j] : lanes[j];
+    }
+    for (; i < to; ++i)
+      lanes[0] = lanes[0] < s[i] ? s[i] : lanes[0];
+  };
+  lane_max(0, a);
+  lane_max(b + 1, count);
+  float r = -2;
+  for (const float l : lanes)
+    r = r < l ? l : r;
+  return r;
+}
 }  // namespace
+
+float runner_up_reference(const float* s, int count, int k) {
+  int a = k - 1, b = k + 1;
+  while (a > 0 && s[a - 1] <= s[a])
+    --a;
+  while (b < count - 1 && s[b + 1] <= s[b])
+    ++b;
+  float r = -2;
+  for (int i = 0; i < count; ++i) {
+    if (i < a || i > b) r = std::max(r, s[i]);
+  }
+  return r;
+}
 
 void make_pair_row(const uint8_t* g, int width, int32_t* out) {
   pair_row_loop(g, width, out);
@@ -104,7 +143,7 @@ void score_baseline(const CandidateRun& run, int32_t* dots, float* scores) {
 
 BestCandidate best_baseline(const CandidateRun& run, int32_t* dots, float* scores) {
   score_baseline(run, dots, scores);
-  return best_from_scores(run.count, scores);
+  return best_from_scores(run, scores);
 }
 
 const std::vector<MatcherKernels>& matcher_kernels() {

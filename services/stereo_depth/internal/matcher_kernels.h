@@ -44,6 +44,7 @@ struct CandidateRun {
   const float* inv_norms = nullptr;  // 1 / |candidate k|, 0 for flat windows
   const int32_t* sums = nullptr;     // candidate k's intensity sum; nullptr: raw windows
   int count = 0;
+  bool runner_up = false;  // BestFn also finds the runner-up (BestCandidate::runner_up)
 };
 
 // dots[k] = sum over r < rows, i < pairs of dot16(w(r, i), base[r * stride + k + 2 i]) for
@@ -58,12 +59,14 @@ using CorrelateFn = void (*)(const CandidateRun& run, int32_t* dots);
 using ScoreFn = void (*)(const CandidateRun& run, int32_t* dots, float* scores);
 
 // The best candidate of a run: the first position of the largest cosine, with the cosines of its
-// neighbours in the run (-2 where it has none) for sub-pixel refinement.
+// neighbours in the run (-2 where it has none) for sub-pixel refinement and, when the run asks
+// for it, the runner-up of the uniqueness test (see runner_up_reference; -2 when asked for none).
 struct BestCandidate {
   int k = -1;
   float score = -2;
   float before = -2;
   float after = -2;
+  float runner_up = -2;
 };
 using BestFn = BestCandidate (*)(const CandidateRun& run, int32_t* dots, float* scores);
 
@@ -110,6 +113,12 @@ const MatcherKernels& chosen_matcher_kernels();
 
 // Straight from the definition, for tests: the dot products every kernel must give.
 void correlate_reference(const CandidateRun& run, int32_t* dots);
+
+// Straight from the definition, for tests: the runner-up every kernel must give, the best of
+// `count` scores outside the peak at k. The peak is k's two neighbours and, beyond them, the run
+// over which the score keeps falling (s[i - 1] <= s[i] going left, s[i + 1] <= s[i] going right).
+// -2 when nothing is left outside it.
+float runner_up_reference(const float* s, int count, int k);
 
 // The implementations, each in its own file: the AVX2 one is compiled for AVX2 alone, and only
 // called when the CPU has it.

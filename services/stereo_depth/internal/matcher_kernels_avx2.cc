@@ -4,6 +4,8 @@
 // older CPUs.
 #include <immintrin.h>
 
+#include <algorithm>
+
 #include "services/stereo_depth/internal/matcher_kernels.h"
 
 namespace pmesh::stereo::internal {
@@ -77,13 +79,65 @@ inline int first_argmax(float* s, int count) {
   }
 }
 
+// The peak's bounds eight positions at a time (one compare of each score with its neighbour, the
+// first fall found by a bit scan), then the maximum of everything outside them in whole vectors.
+// Branches only where a peak is wider than eight: almost never mispredicted.
+inline float peak_runner_up(const float* s, int count, int k) {
+  // a: the peak's first position, the largest i in [1, k - 1] with s[i - 1] > s[i], else 0.
+  int a = 0;
+  for (int hi = k - 1; hi >= 1;) {
+    const int lo = hi >= 8 ? hi - 7 : 1;
+    const __m256 rise =
+        _mm256_cmp_ps(_mm256_loadu_ps(s + lo - 1), _mm256_loadu_ps(s + lo), _CMP_GT_OQ);
+    const unsigned m = static_cast<unsigned>(_mm256_movemask_ps(rise)) & ((2u << (hi - lo)) - 1);
+    if (m != 0) {
+      a = lo + 31 - __builtin_clz(m);
+      break;
+    }
+    hi = lo - 1;
+  }
+  // b: the peak's last position, the smallest i in [k + 1, count - 2] with s[i + 1] > s[i],
+  // else count - 1.
+  int b = count - 1;
+  for (int lo = k + 1; lo <= count - 2;) {
+    const int hi = std::min(count - 2, lo + 7);
+    const __m256 rise =
+        _mm256_cmp_ps(_mm256_loadu_ps(s + lo + 1), _mm256_loadu_ps(s + lo), _CMP_GT_OQ);
+    const unsigned m = static_cast<unsigned>(_mm256_movemask_ps(rise)) & ((2u << (hi - lo)) - 1);
+    if (m != 0) {
+      b = lo + __builtin_ctz(m);
+      break;
+    }
+    lo = hi + 1;
+  }
+  // Positions i < a or b < i < count count; the others are -2.
+  const __m256 none = _mm256_set1_ps(-2);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i va = _mm256_set1_epi32(a);
+  const __m256i vb = _mm256_set1_epi32(b);
+  const __m256i vc = _mm256_set1_epi32(count);
+  __m256 r = none;
+  for (int i0 = 0; i0 < count; i0 += 8) {
+    const __m256i i = _mm256_add_epi32(lane, _mm256_set1_epi32(i0));
+    const __m256i keep =
+        _mm256_or_si256(_mm256_cmpgt_epi32(va, i),
+                        _mm256_and_si256(_mm256_cmpgt_epi32(i, vb), _mm256_cmpgt_epi32(vc, i)));
+    r = _mm256_max_ps(r,
+                      _mm256_blendv_ps(none, _mm256_loadu_ps(s + i0), _mm256_castsi256_ps(keep)));
+  }
+  __m128 h = _mm_max_ps(_mm256_castps256_ps128(r), _mm256_extractf128_ps(r, 1));
+  h = _mm_max_ps(h, _mm_movehl_ps(h, h));
+  h = _mm_max_ss(h, _mm_shuffle_ps(h, h, 1));
+  return _mm_cvtss_f32(h);
+}
+
 // One call per search does everything (correlation, cosines, argmax) with the window width fixed
 // at compile time for the common windows: no further calls, no runtime loop bounds.
 template <int Pairs>
 BestCandidate best_run(const CandidateRun& run, int32_t* dots, float* scores) {
   correlate_run<Pairs>(run, dots);
   cosines_from_dots(run, dots, scores);
-  return best_from_scores(run.count, scores);
+  return best_from_scores(run, scores);
 }
 
 }  // namespace

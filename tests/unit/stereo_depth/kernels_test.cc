@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -214,6 +216,96 @@ TEST(MatcherKernels, EveryKernelGivesTheSameNorms) {
       }
     }
   }
+}
+
+TEST(MatcherKernels, RunnerUpReferenceFollowsTheDefinition) {
+  // The peak of k = 3 is 2 .. 4 (the scores fall from it on both sides up to there).
+  const float s[] = {0.1f, 0.5f, 0.3f, 0.9f, 0.8f, 0.85f, 0.2f};
+  EXPECT_FLOAT_EQ(runner_up_reference(s, 7, 3), 0.85f);
+  // A peak that falls all the way to both ends leaves nothing outside it.
+  const float falling[] = {0.1f, 0.2f, 0.9f, 0.5f, 0.4f};
+  EXPECT_EQ(runner_up_reference(falling, 5, 2), -2.f);
+  // Plateaus belong to the peak (the walk goes on while the score does not rise).
+  const float plateau[] = {0.7f, 0.3f, 0.3f, 0.9f, 0.2f, 0.2f, 0.6f};
+  EXPECT_FLOAT_EQ(runner_up_reference(plateau, 7, 3), 0.7f);
+  // The ends: the best's neighbours are always part of its peak.
+  const float edge[] = {0.9f, 0.95f, 0.1f, 0.4f};
+  EXPECT_FLOAT_EQ(runner_up_reference(edge, 4, 0), 0.4f);
+  EXPECT_FLOAT_EQ(runner_up_reference(edge, 4, 3), 0.95f);
+  EXPECT_EQ(runner_up_reference(edge, 1, 0), -2.f);
+}
+
+// Images whose score rows have every shape the peak walk meets: random texture (narrow peaks),
+// heavily blurred texture (peaks wider than a vector), exact copies of a tile (equal maxima a
+// period apart) and flat stretches (runs of exact zeros, plateaus).
+std::vector<PairImage> runner_up_images(int n) {
+  std::vector<PairImage> images;
+  images.emplace_back(320, 30, n, 11);
+  for (int kind = 1; kind < 4; ++kind) {
+    PairImage im(320, 30, n, 20 + kind);
+    if (kind == 1) {
+      cv::GaussianBlur(im.gray, im.gray, {0, 0}, 6);
+      cv::normalize(im.gray, im.gray, 0, 255, cv::NORM_MINMAX);
+    } else if (kind == 2) {
+      for (int x = 16; x < 320; x += 16)
+        im.gray.colRange(0, std::min(16, 320 - x))
+            .copyTo(im.gray.colRange(x, x + std::min(16, 320 - x)));
+    } else {
+      for (int x = 0; x < 320; x += 40)
+        im.gray.colRange(x, x + 20).setTo(90);
+    }
+    for (int y = 0; y < 30; ++y)
+      make_pair_row(im.gray.ptr<uint8_t>(y), 320, im.pairs.ptr<int32_t>(y));
+    std::vector<int32_t> scratch(4 * 320);
+    std::vector<float> energy(320);
+    NormRequest q{im.gray.ptr<uint8_t>(),
+                  im.gray.step1(),
+                  320,
+                  30,
+                  n,
+                  true,
+                  0.25f * n * n,
+                  im.inv_norm.ptr<float>(),
+                  im.inv_norm.step1(),
+                  im.sums.ptr<int32_t>(),
+                  im.sums.step1(),
+                  scratch.data(),
+                  energy.data()};
+    norms_baseline(q);
+    images.push_back(im);
+  }
+  return images;
+}
+
+TEST(MatcherKernels, EveryKernelFindsTheReferenceRunnerUpInTheSameCall) {
+  std::vector<int32_t> dots(256);
+  std::vector<float> scores(256 + 16);
+  int checked = 0, with_runner_up = 0;
+  for (int n : {5, 9}) {
+    const int h = n / 2;
+    for (const PairImage& im : runner_up_images(n)) {
+      for (int count : {1, 2, 3, 7, 8, 9, 15, 16, 17, 33, 64, 65, 121}) {
+        for (int x = 150; x < 300 - h; x += 7) {
+          const int y = 15;
+          if (im.inv_norm.at<float>(y, x) == 0) continue;  // flat: the matcher does not search
+          const int j0 = std::max(h, x - count);
+          CandidateRun run = run_at(im, n, x, y, j0, std::min(count, x - h + 1));
+          for (const MatcherKernels& k : matcher_kernels()) {
+            run.runner_up = false;
+            EXPECT_EQ(k.best(run, dots.data(), scores.data()).runner_up, -2.f) << k.name;
+            run.runner_up = true;
+            const BestCandidate b = k.best(run, dots.data(), scores.data());
+            const float want = runner_up_reference(scores.data(), run.count, b.k);
+            ASSERT_EQ(b.runner_up, want)
+                << k.name << " n " << n << " count " << run.count << " x " << x;
+            ++checked;
+            with_runner_up += want > -2;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(with_runner_up, checked / 2);
 }
 
 }  // namespace
