@@ -7,6 +7,7 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include "services/stereo_depth/contour_extractor.h"
 #include "services/stereo_depth/disparity_accuracy.h"
 #include "services/stereo_depth/edge_detector.h"
+#include "services/stereo_depth/frame_codec.h"
 #include "services/stereo_depth/internal/matcher_kernels.h"
 #include "services/stereo_depth/stereo_pipeline.h"
 #include "services/stereo_depth/stereo_presets.h"
@@ -227,6 +229,126 @@ void BM_CvCanny(benchmark::State& state) {
   state.counters["edge_px"] = cv::countNonZero(edges);
 }
 BENCHMARK(BM_CvCanny)->Unit(benchmark::kMillisecond);
+
+// The frame codec at 640x480: the Aloe left image (gray, mono8) and the same image in colour
+// (bgr8), encoded and decoded as stereo-camera and stereo-depth do, one image per iteration
+// (a pair costs twice). Args: pixel format (0 mono8, 1 bgr8), encoding (0 JPEG, 1 PNG), JPEG
+// quality. `bytes` is the size of one encoded image (raw: 307200 mono8, 921600 bgr8).
+cv::Mat make_codec_image(int format) {
+  const cv::Mat& gray = pair().left;
+  if (format == 0) return gray;
+  const std::string path = "/usr/share/doc/opencv-doc/examples/data/aloeL.jpg";
+  const cv::Mat colour = std::filesystem::exists(path) ? cv::imread(path) : cv::Mat();
+  cv::Mat bgr;
+  if (colour.empty()) {
+    cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+    return bgr;
+  }
+  // Scaled and cropped as the gray pair is.
+  cv::Mat scaled;
+  cv::resize(colour, scaled, {640, colour.rows * 640 / colour.cols}, 0, 0, cv::INTER_AREA);
+  const int top = (scaled.rows - 480) / 2;
+  return scaled.rowRange(top, top + 480).clone();
+}
+
+const cv::Mat& codec_image(int format) {
+  static const cv::Mat mono = make_codec_image(0);
+  static const cv::Mat bgr = make_codec_image(1);
+  return format == 0 ? mono : bgr;
+}
+
+FrameCodec codec_for(const benchmark::State& state) {
+  const auto encoding = state.range(1) == 0 ? FrameEncoding::kJpeg : FrameEncoding::kPng;
+  return FrameCodec(encoding,
+                    encoding == FrameEncoding::kJpeg ? static_cast<int>(state.range(2)) : 85);
+}
+
+void BM_FrameEncode(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const cv::Mat& image = codec_image(static_cast<int>(state.range(0)));
+  const FrameCodec codec = codec_for(state);
+  std::vector<uint8_t> bytes;
+  for (auto _ : state) {
+    codec.encode(image, bytes);
+    benchmark::DoNotOptimize(bytes.data());
+  }
+  state.counters["bytes"] = static_cast<double>(bytes.size());
+  state.counters["raw_bytes"] = static_cast<double>(image.total() * image.elemSize());
+}
+
+void BM_FrameDecode(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const cv::Mat& image = codec_image(static_cast<int>(state.range(0)));
+  const FrameCodec codec = codec_for(state);
+  std::vector<uint8_t> bytes;
+  codec.encode(image, bytes);
+  for (auto _ : state) {
+    cv::Mat decoded =
+        FrameCodec::decode(bytes.data(), bytes.size(), image.cols, image.rows, "left");
+    benchmark::DoNotOptimize(decoded.data);
+  }
+  state.counters["bytes"] = static_cast<double>(bytes.size());
+}
+
+// Format x (JPEG 70, 85, 95; PNG level 1, the codec's default).
+void codec_args(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"bgr", "png", "quality"});
+  for (int format : {0, 1}) {
+    for (int quality : {70, 85, 95})
+      b->Args({format, 0, quality});
+    b->Args({format, 1, 0});
+  }
+  b->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_FrameEncode)->Apply(codec_args);
+BENCHMARK(BM_FrameDecode)->Apply(codec_args);
+
+// What the first result costs: a new pipeline (the rectification maps, the matcher's set-up and,
+// with warm-up, one made-up frame through every stage) and its first real frame, the best preset.
+// Arg: warm-up on (1, the default) or off (0). Counters, means per iteration: construct_ms,
+// first_ms (the first process call), second_ms (the next one, for comparison). The time of an
+// iteration is all three. cold_construct_ms / cold_first_ms: the same for the first iteration in
+// the process, which also pays OpenCV's one-time lazy set-up (meaningful when this benchmark is
+// the first to run: --benchmark_filter=FirstFrame, warm-up on is then the cold one).
+void BM_FirstFrame(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const Pair& p = pair();
+  PipelineOptions o = options(kBest);
+  o.warm_up = state.range(0) != 0;
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  static bool cold = true;
+  double construct = 0, first = 0, second = 0;
+  double cold_construct = -1, cold_first = -1;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    StereoPipeline pipeline(p.calibration, o);
+    const auto t1 = Clock::now();
+    benchmark::DoNotOptimize(pipeline.process(p.left, p.right).front.distance_m);
+    const auto t2 = Clock::now();
+    benchmark::DoNotOptimize(pipeline.process(p.left, p.right).front.distance_m);
+    const auto t3 = Clock::now();
+    construct += ms(t0, t1);
+    first += ms(t1, t2);
+    second += ms(t2, t3);
+    if (cold) {
+      cold = false;
+      cold_construct = ms(t0, t1);
+      cold_first = ms(t1, t2);
+    }
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["construct_ms"] = construct / n;
+  state.counters["first_ms"] = first / n;
+  state.counters["second_ms"] = second / n;
+  if (cold_construct >= 0) {
+    state.counters["cold_construct_ms"] = cold_construct;
+    state.counters["cold_first_ms"] = cold_first;
+  }
+}
+BENCHMARK(BM_FirstFrame)->ArgName("warm_up")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
