@@ -50,7 +50,7 @@ pmesh_install_programs(stereo-calibrate stereo-accuracy)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stereo_depth_main.cc)
   add_library(pmesh_stereo_service STATIC stereo_depth_service.cc frame_source.cc
-    capture_source.cc)
+    capture_source.cc capture_device.cc)
   target_link_libraries(pmesh_stereo_service PUBLIC pmesh_stereo pmesh_service spdlog::spdlog)
   pmesh_export_headers(pmesh_stereo_service)
   add_executable(stereo-depth stereo_depth_main.cc)

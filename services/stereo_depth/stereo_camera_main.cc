@@ -21,9 +21,11 @@ int main(int argc, char** argv) {
   app.add_option("--right", config.capture.right, "right source");
   app.add_flag("--side-by-side", config.capture.side_by_side,
                "--left delivers both images in one frame, left half first");
-  app.add_option("--width", config.capture.size.width, "image width asked of a camera")
+  app.add_option("--width", config.capture.size.width,
+                 "image width (with --height): asked of a camera; a source of another size of the "
+                 "same aspect ratio is scaled to it, one of another is sent as it is (DEGRADED)")
       ->check(checked(Range::closed(0, 8192, "pixels")));
-  app.add_option("--height", config.capture.size.height, "image height asked of a camera")
+  app.add_option("--height", config.capture.size.height, "image height (with --width)")
       ->check(checked(Range::closed(0, 8192, "pixels")));
   app.add_option("--rate", config.rate_hz, "frames per second (asked of a camera; files paced)")
       ->check(checked(Range::above(0, 240, "Hz")))
@@ -45,6 +47,10 @@ int main(int argc, char** argv) {
   config.capture.rate_hz = config.rate_hz;
   if (config.capture.side_by_side != config.capture.right.empty()) {
     std::fprintf(stderr, "stereo-camera: give --left and --right, or --left with --side-by-side\n");
+    return 2;
+  }
+  if ((config.capture.size.width > 0) != (config.capture.size.height > 0)) {
+    std::fprintf(stderr, "stereo-camera: give --width and --height together\n");
     return 2;
   }
   return pmesh::run_service("stereo-camera", common, [&](pmesh::ServiceContext& ctx) {

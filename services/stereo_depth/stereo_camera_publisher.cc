@@ -28,9 +28,11 @@ pmesh_PixelEncoding wire_encoding(FrameEncoding e, int channels) {
 
 }  // namespace
 
-StereoCameraPublisher::StereoCameraPublisher(ServiceContext& context, StereoCameraConfig config)
+StereoCameraPublisher::StereoCameraPublisher(ServiceContext& context, StereoCameraConfig config,
+                                             CaptureDeviceFactory devices)
     : context_(context),
       config_(std::move(config)),
+      devices_(std::move(devices)),
       codec_(config_.encoding, config_.jpeg_quality),
       writer_(context.participant()) {}
 
@@ -59,12 +61,13 @@ void StereoCameraPublisher::publish(const cv::Mat& l, const cv::Mat& r, int64_t 
 }
 
 int StereoCameraPublisher::run() {
-  CaptureSource source(config_.capture);
+  CaptureSource source(config_.capture, devices_);
   spdlog::info("stereo-camera: {}, encoding {}", source.status(), to_string(config_.encoding));
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(1.0 / std::max(config_.rate_hz, 0.01)));
   auto next = Clock::now();
   cv::Mat left, right;
+  std::string size_problem;
   while (!context_.stop_requested()) {
     try {
       if (!source.next(left, right)) {
@@ -72,7 +75,12 @@ int StereoCameraPublisher::run() {
         break;
       }
       publish(left, right, source.stamp_ns());
-      context_.set_state(pmesh_SERVICE_RUNNING,
+      if (source.size_problem() != size_problem) {
+        size_problem = source.size_problem();
+        if (!size_problem.empty()) spdlog::warn("stereo-camera: {}", size_problem);
+      }
+      // Images that cannot be the asked size will not fit the calibration made for it.
+      context_.set_state(size_problem.empty() ? pmesh_SERVICE_RUNNING : pmesh_SERVICE_DEGRADED,
                          source.status() + ", frames " + std::to_string(seq_));
       if (config_.max_frames > 0 && seq_ >= config_.max_frames) break;
     } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 // StereoCameraPublisher: the DDS shell of stereo-camera. Reads pairs from a CaptureSource,
 // encodes them (raw, JPEG or PNG) and publishes one StereoFrame per pair, stamped at capture.
-// A camera that fails is reported in ServiceStatus (DEGRADED) and reopened by the source.
+// A camera that fails is reported in ServiceStatus (DEGRADED) and reopened by the source; so are
+// images that cannot be the asked size.
 #pragma once
 
 #include <cstdint>
@@ -27,7 +28,9 @@ struct StereoCameraConfig {
 
 class StereoCameraPublisher {
  public:
-  StereoCameraPublisher(ServiceContext& context, StereoCameraConfig config);
+  // `devices`: the capture devices (default cv::VideoCapture; a seam for tests).
+  StereoCameraPublisher(ServiceContext& context, StereoCameraConfig config,
+                        CaptureDeviceFactory devices = {});
   int run();
 
  private:
@@ -35,6 +38,7 @@ class StereoCameraPublisher {
 
   ServiceContext& context_;
   StereoCameraConfig config_;
+  CaptureDeviceFactory devices_;
   FrameCodec codec_;
   Writer<pmesh_StereoFrame> writer_;
   std::vector<uint8_t> left_bytes_, right_bytes_;
