@@ -36,9 +36,16 @@ inline void cosines_from_dots(const pmesh::stereo::internal::CandidateRun& run,
   const int sum1 = run.window_sum;
   const float scale = run.window_inv_norm / static_cast<float>(nn);
   if (run.rows <= 13) {
-    // n^4 255^2 < 2^31: 32-bit integers are exact (and vectorise).
-    for (int k = 0; k < count; ++k)
-      out[k] = static_cast<float>(nn * dots[k] - sum1 * sb[k]) * scale * in[k];
+    // n^4 255^2 < 2^31: 32-bit integers are exact (and vectorise). The lanes past run.count
+    // (padding to whole vectors) hold whatever the buffers held, and their products can
+    // overflow; their scores are never read, but signed overflow is undefined, so the sums are
+    // formed modulo 2^32, which leaves every real lane exactly as it was.
+    const auto unn = static_cast<uint32_t>(nn), usum1 = static_cast<uint32_t>(sum1);
+    for (int k = 0; k < count; ++k) {
+      const uint32_t centred =
+          unn * static_cast<uint32_t>(dots[k]) - usum1 * static_cast<uint32_t>(sb[k]);
+      out[k] = static_cast<float>(static_cast<int32_t>(centred)) * scale * in[k];
+    }
   } else {
     for (int k = 0; k < count; ++k)
       out[k] = static_cast<float>(static_cast<int64_t>(nn) * dots[k] -
