@@ -50,14 +50,14 @@ pmesh_install_programs(stereo-calibrate stereo-accuracy)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/stereo_depth_main.cc)
   add_library(pmesh_stereo_service STATIC stereo_depth_service.cc frame_source.cc
-    capture_source.cc capture_device.cc)
+    capture_source.cc capture_device.cc stereo_camera_publisher.cc)
   target_link_libraries(pmesh_stereo_service PUBLIC pmesh_stereo pmesh_service spdlog::spdlog)
   pmesh_export_headers(pmesh_stereo_service)
   add_executable(stereo-depth stereo_depth_main.cc)
   target_link_libraries(stereo-depth PRIVATE pmesh_stereo_service pmesh_validation CLI11::CLI11)
   pmesh_export_headers(stereo-depth)
   # stereo-camera: a stereo camera (or files) -> StereoFrame, raw or compressed.
-  add_executable(stereo-camera stereo_camera_main.cc stereo_camera_publisher.cc)
+  add_executable(stereo-camera stereo_camera_main.cc)
   target_link_libraries(stereo-camera PRIVATE pmesh_stereo_service pmesh_validation CLI11::CLI11)
   pmesh_export_headers(stereo-camera)
   pmesh_install_programs(stereo-depth stereo-camera)

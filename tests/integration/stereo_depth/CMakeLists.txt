@@ -7,3 +7,7 @@ pmesh_add_integration_test(stereo_camera_test
   SOURCES stereo_camera_test.cc
   LIBS pmesh_stereo pmesh_runtime)
 add_dependencies(stereo_camera_test stereo-camera stereo-depth)
+# The publisher in-process with a fake camera that disconnects mid-stream.
+pmesh_add_integration_test(stereo_camera_reconnect_test
+  SOURCES stereo_camera_reconnect_test.cc
+  LIBS pmesh_stereo_service pmesh_runtime)

@@ -4,6 +4,7 @@
 // same on a real image sequence.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include <chrono>
