@@ -319,9 +319,10 @@ void BM_FirstFrame(benchmark::State& state) {
   auto ms = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
+  // The first iteration in the process, kept across the runs Google Benchmark makes.
   static bool cold = true;
+  static double cold_construct = -1, cold_first = -1;
   double construct = 0, first = 0, second = 0;
-  double cold_construct = -1, cold_first = -1;
   for (auto _ : state) {
     const auto t0 = Clock::now();
     StereoPipeline pipeline(p.calibration, o);
