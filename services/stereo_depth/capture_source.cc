@@ -172,6 +172,11 @@ bool CaptureSource::next(cv::Mat& left, cv::Mat& right) {
   throw std::runtime_error("camera " + config_.left + " failed to deliver a frame; reopening");
 }
 
+CaptureSource::Clock::duration CaptureSource::retry_in() const {
+  if (open_ || !live_) return Clock::duration::zero();
+  return std::max(Clock::duration::zero(), retry_at_ - clock_());
+}
+
 std::string CaptureSource::status() const {
   std::string s = live_ ? "camera " : "file ";
   s += config_.left;

@@ -58,6 +58,8 @@ class CaptureSource : public FrameSource {
   uint64_t reopens() const { return reopens_; }
   // The wait before the next reopening attempt (after the one scheduled now).
   Clock::duration backoff() const { return backoff_; }
+  // How long until next() will try to reopen a lost camera (zero when it is open, or due).
+  Clock::duration retry_in() const;
   // Empty, or why the images are not the asked size ("asked 640x480, source gives 800x600").
   const std::string& size_problem() const { return size_problem_; }
   // One line on the source's state, for ServiceStatus.

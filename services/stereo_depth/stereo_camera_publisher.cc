@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <span>
 #include <stdexcept>
@@ -69,6 +70,12 @@ int StereoCameraPublisher::run() {
   cv::Mat left, right;
   std::string size_problem;
   while (!context_.stop_requested()) {
+    // A lost camera waiting for its back-off: nothing to ask it yet (the status keeps the reason).
+    if (const auto wait = source.retry_in(); wait > Clock::duration::zero()) {
+      if (!context_.wait_for(std::min<Clock::duration>(wait, std::chrono::milliseconds(100))))
+        break;
+      continue;
+    }
     try {
       if (!source.next(left, right)) {
         spdlog::info("stereo-camera: source ended after {} frames", seq_);
@@ -87,7 +94,7 @@ int StereoCameraPublisher::run() {
       ++errors_;
       spdlog::error("stereo-camera: {}", e.what());
       context_.set_state(pmesh_SERVICE_DEGRADED, source.status() + ": " + e.what());
-      // A lost camera: wait a little before asking again (the source paces the reopening).
+      // Not too fast after an error; a lost camera's reopening is paced by retry_in above.
       if (!context_.wait_for(std::chrono::milliseconds(100))) break;
       continue;
     }

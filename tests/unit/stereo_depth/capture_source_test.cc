@@ -124,6 +124,7 @@ TEST(CaptureSource, ACameraLostMidStreamIsReopenedWithBackOff) {
   }
   EXPECT_FALSE(source.connected());
   EXPECT_NE(source.status().find("disconnected"), std::string::npos) << source.status();
+  EXPECT_EQ(source.retry_in(), std::chrono::duration_cast<Clock::duration>(500ms));
   // Before the first back-off has passed, no attempt: "reopening in".
   rig.now += 100ms;
   try {
@@ -132,6 +133,7 @@ TEST(CaptureSource, ACameraLostMidStreamIsReopenedWithBackOff) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("reopening in 0.4"), std::string::npos) << e.what();
   }
+  EXPECT_EQ(source.retry_in(), std::chrono::duration_cast<Clock::duration>(400ms));
   // The camera stays away for five openings: attempts 0.5, 1, 2, 4, 8 s apart, then 8 again.
   const int opens_before = rig.cam.opens;
   rig.cam.failed_opens = 6;
