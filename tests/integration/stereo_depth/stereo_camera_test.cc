@@ -193,10 +193,11 @@ TEST(StereoCamera, WidthHeightAndRateOnAnImageSequence) {
   const int64_t before_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                 std::chrono::system_clock::now().time_since_epoch())
                                 .count();
-  // Asked 640x480 of a 320x240 source (same aspect ratio): scaled to it, paced at 8 Hz.
-  ChildProcess camera(sequence_camera(robot, dir,
-                                      {"--width", "640", "--height", "480", "--rate", "8", "--gray",
-                                       "--frames", std::to_string(kFrames)}));
+  // Asked 640x480 of a 320x240 source (same aspect ratio): scaled to it, paced at 8 Hz. Looped,
+  // so that frames written before this reader matched (best effort: gone) do not matter on a
+  // slow machine: the test takes the first kFrames that arrive.
+  ChildProcess camera(sequence_camera(
+      robot, dir, {"--width", "640", "--height", "480", "--rate", "8", "--gray", "--loop"}));
   std::vector<FrameSeen> frames;
   const auto until = std::chrono::steady_clock::now() + 60s;
   while (frames.size() < kFrames && std::chrono::steady_clock::now() < until) {
@@ -207,12 +208,13 @@ TEST(StereoCamera, WidthHeightAndRateOnAnImageSequence) {
         },
         200ms);
   }
-  ASSERT_EQ(frames.size(), static_cast<std::size_t>(kFrames)) << camera.stderr_text();
+  ASSERT_GE(frames.size(), static_cast<std::size_t>(kFrames)) << camera.stderr_text();
   const int64_t after_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                std::chrono::system_clock::now().time_since_epoch())
                                .count();
   std::sort(frames.begin(), frames.end(),
             [](const FrameSeen& a, const FrameSeen& b) { return a.seq < b.seq; });
+  frames.resize(kFrames);  // one take may bring more
   for (const FrameSeen& f : frames) {
     EXPECT_EQ(f.width, 640u);
     EXPECT_EQ(f.height, 480u);
