@@ -176,6 +176,20 @@ def build_specs(c, tree):
     return specs
 
 
+# How often each lossy topic is written (the camera's and the controller's rates), for how many
+# samples a window should see.
+NOMINAL_HZ = {"StereoFrame": 10.0, "StereoObstacle": 10.0, "WheelCommand": 10.0}
+# Bytes of one sample when none arrived to measure it: a 640x480 pair raw, or compressed.
+PAIR_BYTES = {"mono8": 614400, "bgr8": 1843200, "jpeg": 60000, "png": 300000}
+DATAGRAM_BYTES = 64000  # MaxMessageSize of the loopback profile (65500 B) less headers
+
+
+def packets_per_sample(topic, encoding, mean_bytes):
+    """UDP datagrams one sample takes: from its measured size, else a frame pair's size."""
+    size = mean_bytes or (PAIR_BYTES.get(encoding, 614400) if topic == "StereoFrame" else 200)
+    return max(1, math.ceil(size / DATAGRAM_BYTES))
+
+
 def is_reliable(profile_settings, topic):
     if "reliability=reliable" in profile_settings:
         return True
@@ -186,8 +200,8 @@ def is_reliable(profile_settings, topic):
 
 def judge(result):
     """The loss check: on a best-effort lossy link the delivered share must follow the set loss
-    rate: at most (1 - p) (one packet a sample) and at least (1 - p)^k (k packets a sample, a
-    fragmented frame), within a tolerance for the sample count. Outside: the run is flagged."""
+    rate p: (1 - p)^k for samples of k UDP datagrams (k from their mean size, give or take one),
+    within three binomial standard errors plus 0.03. Outside: the run is flagged."""
     spec, m = result["spec"], result["metrics"]
     params = spec["params"]
     p = params["loss_pct"] / 100.0
@@ -196,17 +210,34 @@ def judge(result):
     for t in topics:
         link = m["links"].get(t, {})
         n = link.get("written", 0)
+        reliable = is_reliable(params.get("qos", ""), t)
         if n == 0:
-            notes.append(f"{t}: nothing written in the window")
-            flagged = True
+            # Written counts come from the sequence numbers received: with nothing received the
+            # probe cannot tell a dead link from a very lossy one. Nothing is expected when the
+            # loss leaves fewer than a handful of whole samples, or when no frame arrived for
+            # stereo-depth to answer.
+            frames = m["links"].get("StereoFrame", {}).get("received", 0)
+            expected = (m.get("measured_sim_s", 0) * NOMINAL_HZ[t] *
+                        (1 - p) ** packets_per_sample(t, params["encoding"], 0))
+            if p > 0 and t == "StereoObstacle" and "StereoFrame" in topics and frames == 0:
+                notes.append(f"{t}: nothing: no frame reached stereo-depth")
+            elif p > 0 and not reliable and expected < 5:
+                notes.append(f"{t}: nothing arrived ({expected:.1f} expected at this loss)")
+            else:
+                notes.append(f"{t}: nothing written in the window FLAGGED")
+                flagged = True
             continue
         share = link["delivered_share"]
-        if is_reliable(params.get("qos", ""), t):
+        if reliable:
             notes.append(f"{t}: reliable, {share * 100:.0f}% delivered (retransmission repairs loss)")
             continue
-        k = max(1, math.ceil(link.get("mean_bytes", 0) / 64000.0))
-        tol = 0.05 + 3 * math.sqrt(max(p * (1 - p), 0.01) / n)
-        lo, hi = (1 - p) ** k - tol, (1 - p) + tol
+        k = packets_per_sample(t, params["encoding"], link.get("mean_bytes", 0))
+        # All k datagrams of a sample must arrive: (1 - p)^k, with k known to one datagram, and
+        # three binomial standard errors for the sample count.
+        q = (1 - p) ** k
+        tol = 0.03 + 3 * math.sqrt(q * (1 - q) / n)
+        lo = (1 - p) ** (k + 1 if k > 1 else 1) - tol
+        hi = (1 - p) ** (k - 1 if k > 1 else 1) + tol
         ok = lo <= share <= hi
         notes.append(f"{t}: {share * 100:.1f}% delivered, expected {max(0, lo) * 100:.0f}-"
                      f"{min(1, hi) * 100:.0f}% ({k} packet(s) a sample){'' if ok else ' FLAGGED'}")
@@ -413,6 +444,10 @@ def finish(out, c, plan, log=print):
     """CSV, JSON summary, plots and the report from what results.jsonl holds."""
     recorded = sweep.load_results(out)
     all_results = [recorded[s.run_id] for s in plan if s.run_id in recorded]
+    for r in all_results:  # the loss check again, as it is now (--report-only after a change)
+        if r["status"] in ("ok", "flagged") and r.get("metrics") and r["metrics"].get("complete"):
+            r["status"], r["cause"] = "ok", ""
+            judge(r)
     results.write_csv(out / "results.csv", columns(), all_results)
     summary = summarize(c, plan, all_results)
     made, trajectories = draw_plots(out, c, summary, all_results)
