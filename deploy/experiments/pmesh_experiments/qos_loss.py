@@ -219,9 +219,11 @@ def judge(result):
             frames = m["links"].get("StereoFrame", {}).get("received", 0)
             expected = (m.get("measured_sim_s", 0) * NOMINAL_HZ[t] *
                         (1 - p) ** packets_per_sample(t, params["encoding"], 0))
-            if p > 0 and t == "StereoObstacle" and "StereoFrame" in topics and frames == 0:
-                notes.append(f"{t}: nothing: no frame reached stereo-depth")
-            elif p > 0 and not reliable and expected < 5:
+            if t == "StereoObstacle" and "StereoFrame" in topics:
+                expected = frames * (1 - p)  # at most one result a frame that arrived
+            if p > 0 and reliable:
+                notes.append(f"{t}: reliable, nothing arrived at this loss")
+            elif p > 0 and expected < 5:
                 notes.append(f"{t}: nothing arrived ({expected:.1f} expected at this loss)")
             else:
                 notes.append(f"{t}: nothing written in the window FLAGGED")
