@@ -1,6 +1,7 @@
 // pioneer-sim's stereo camera on DDS: StereoFrame pairs of camera `front` at the simulated rate
-// (mono8 by default, bgr8 on request), none with --no-camera, SimTruth's true front distance,
-// and the tool modes that write the calibration and chessboard pairs without a simulation.
+// (mono8 by default, bgr8 or JPEG on request), none with --no-camera, SimTruth's true front
+// distance, and the tool modes that write the calibration and chessboard pairs without a
+// simulation.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -12,6 +13,7 @@
 #include "StereoFrame.h"
 #include "idl/runtime/idl_fields.h"
 #include "idl/runtime/reader.h"
+#include "services/stereo_depth/frame_codec.h"
 #include "services/stereo_depth/stereo_calibration.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_environment.h"
@@ -141,6 +143,42 @@ TEST(PioneerSimCamera, Bgr8OnRequestAndNoFramesWithNoCamera) {
     EXPECT_EQ(*code, 0) << sim.stderr_text();
     EXPECT_TRUE(frames.empty());
   }
+}
+
+// JPEG, as sent over a wireless link: each image one JPEG file that decodes to the gray
+// 640x480 image, a small fraction of the raw pair's bytes.
+TEST(PioneerSimCamera, JpegOnRequestDecodesToTheGrayPair) {
+  const std::string robot = "sim-camera-jpeg";
+  Participant participant(testing::test_participant_config(robot));
+  Reader<pmesh_StereoFrame> reader(participant, {.qos = std::nullopt, .robot = robot});
+  testing::ChildProcess sim(sim_args(
+      robot, {"--speed", "2", "--duration", "3", "--camera-encoding", "jpeg", "--camera-wait"}));
+  std::vector<uint8_t> left;
+  int encoding = -1;
+  uint32_t width = 0, height = 0, step = 1;
+  const auto until = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < until && sim.running()) {
+    reader.take_each(
+        [&](const pmesh_StereoFrame& f, const dds_sample_info_t& info) {
+          if (!info.valid_data) return;
+          left.assign(f.left._buffer, f.left._buffer + f.left._length);
+          encoding = static_cast<int>(f.encoding);
+          width = f.width;
+          height = f.height;
+          step = f.step;
+        },
+        100ms);
+  }
+  ASSERT_TRUE(sim.wait(30s).has_value());
+  ASSERT_FALSE(left.empty()) << sim.stderr_text();
+  EXPECT_EQ(encoding, static_cast<int>(pmesh_JPEG));
+  EXPECT_EQ(step, 0u);
+  EXPECT_LT(left.size(), 640u * 480u / 4);
+  const cv::Mat image = stereo::FrameCodec::decode(
+      left.data(), left.size(), static_cast<int>(width), static_cast<int>(height), "left");
+  EXPECT_EQ(image.cols, 640);
+  EXPECT_EQ(image.rows, 480);
+  EXPECT_EQ(image.channels(), 1);
 }
 
 TEST(PioneerSimCamera, WritesTheTrueCalibrationAndChessboardsWithoutSimulating) {
