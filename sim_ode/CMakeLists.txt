@@ -9,20 +9,27 @@ pmesh_add_present_subdirectories()
 add_library(pmesh_sim_core
   bump_rings.cc
   front_distance_truth.cc
+  free_space_grid.cc
   geometry2d.cc
+  mover_path.cc
   ode_library.cc
   odometry.cc
   pioneer3at.cc
   position_controller.cc
+  run_metrics.cc
   simulation.cc
   sonar_ring.cc
   start_pose_check.cc
+  trajectory_csv.cc
   trajectory_plotter.cc
   trajectory_recorder.cc
   truth_monitor.cc
   velocity_controller.cc
   world.cc
-  world_loader.cc)
+  world_generator.cc
+  world_loader.cc
+  world_validity.cc
+  world_writer.cc)
 target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE pmesh_arcos pmesh_validation PRIVATE yaml-cpp::yaml-cpp ${OpenCV_LIBS})
 pmesh_export_headers(pmesh_sim_core HEADERS robot_port.h stereo_rig_spec.h world_spec.h CORE)
 
@@ -45,3 +52,9 @@ target_link_libraries(pioneer-sim PRIVATE pmesh_sim_runner pmesh_sim_truth pmesh
   pmesh_sim_camera_publisher pmesh_stereo pmesh_service CLI11::CLI11)
 pmesh_export_headers(pioneer-sim)
 pmesh_install_programs(pioneer-sim)
+
+# The avoidance benchmark's judge: a run's metrics from its world file and trajectory CSV.
+add_executable(avoid-metrics avoid_metrics_main.cc)
+target_link_libraries(avoid-metrics PRIVATE pmesh_sim_core pmesh_validation CLI11::CLI11)
+pmesh_export_headers(avoid-metrics)
+pmesh_install_programs(avoid-metrics)

@@ -35,7 +35,7 @@ Simulation::Simulation(const WorldSpec& spec, SimConfig config)
   // seed and commands give the same trajectory.
   dRandSetSeed(static_cast<unsigned long>(config.seed));
   truth_.on_pose(robot_.pose());
-  trajectory_.record(0, robot_.pose(), start_);
+  trajectory_.record(0, robot_.pose(), start_, {0, truth_.clearance(), 0, 0});
 }
 
 void Simulation::step() {
@@ -50,7 +50,12 @@ void Simulation::step() {
   // Park a robot that stands still with nothing to do (see Pioneer3at::set_parked); wake it the
   // moment a wheel has a target again.
   const bool no_targets = targets_.left_mm_s == 0 && targets_.right_mm_s == 0;
-  if (!no_targets) {
+  // A moving obstacle pushing a parked robot must move it: its contact wakes the robot as a
+  // command does (a wall's does not: the robot would creep along it).
+  const bool pushed =
+      std::any_of(world_.body_contacts().begin(), world_.body_contacts().end(),
+                  [&](const BodyContact& c) { return world_.is_mover(c.obstacle); });
+  if (!no_targets || pushed) {
     at_rest_s_ = 0;
     robot_.set_parked(false);
   } else if (!robot_.parked()) {
@@ -61,7 +66,7 @@ void Simulation::step() {
     if (at_rest_s_ >= 0.2) robot_.set_parked(true);
   }
   robot_.set_wheel_targets(targets_.left_mm_s / 1000, targets_.right_mm_s / 1000, motors_enabled_);
-  world_.step(dt);
+  world_.step(dt, sim_seconds());
   ++steps_;
   const double now = sim_seconds();
 
@@ -76,10 +81,14 @@ void Simulation::step() {
   const Pose2D pose = robot_.pose();
   bumpers_.on_contacts(world_.body_contacts(), pose);
   if (steps_ % truth_every_steps_ == 0) {
+    truth_.set_mover_states(world_.mover_states());
     truth_.on_pose(pose);
-    trajectory_.record(now, pose,
-                       {odometry_world_.x_mm() / 1000, odometry_world_.y_mm() / 1000,
-                        odometry_world_.theta_rad()});
+    trajectory_.record(
+        now, pose,
+        {odometry_world_.x_mm() / 1000, odometry_world_.y_mm() / 1000, odometry_world_.theta_rad()},
+        {robot_.forward_speed(), truth_.clearance(),
+         truth_.collision_count() - truth_.moving_collision_count(),
+         truth_.moving_collision_count()});
   }
   sonar_.update(world_, pose, now);
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "sim_ode/geometry2d.h"
+#include "sim_ode/mover_path.h"
 
 namespace pmesh::sim {
 namespace {
@@ -21,7 +22,8 @@ struct Frame {
 };
 
 const cv::Scalar kWall(60, 60, 60), kBox(150, 150, 150), kTrue(200, 90, 20), kOdom(0, 140, 255),
-    kCollision(0, 0, 220), kStart(40, 160, 40), kText(30, 30, 30), kGrid(235, 235, 235);
+    kCollision(0, 0, 220), kStart(40, 160, 40), kText(30, 30, 30), kGrid(235, 235, 235),
+    kMover(180, 60, 170), kGoal(0, 180, 0), kDoor(0, 200, 220);
 
 void draw_polygon(cv::Mat& img, const Frame& f, const std::array<Vec2, 4>& corners,
                   const cv::Scalar& color) {
@@ -69,6 +71,10 @@ void write_trajectory_png(const std::string& path, const WorldSpec& world,
     grow(s.odometry.x, s.odometry.y);
   }
   grow(world.start.x, world.start.y);
+  if (world.goal) grow(world.goal->x, world.goal->y);
+  for (const MoverSpec& m : world.movers)
+    for (const Point2D& p : m.path)
+      grow(p.x, p.y);
   min_x -= options.margin_m;
   min_y -= options.margin_m;
   max_x += options.margin_m;
@@ -92,6 +98,30 @@ void write_trajectory_png(const std::string& path, const WorldSpec& world,
   for (const CylinderSpec& c : world.cylinders) {
     cv::circle(img, f.px(c.x, c.y), std::max(1, static_cast<int>(c.radius * ppm)), kBox, cv::FILLED,
                cv::LINE_AA);
+  }
+  for (const DoorSpec& d : world.doors)
+    cv::line(img, f.px(d.a.x, d.a.y), f.px(d.b.x, d.b.y), kDoor, 2, cv::LINE_AA);
+  // Moving obstacles: the path (thin) and the footprint where each was at the end of the run.
+  const double end_time = samples.empty() ? 0 : samples.back().time_s;
+  for (const MoverSpec& m : world.movers) {
+    std::vector<cv::Point> pts;
+    for (const Point2D& p : m.path)
+      pts.push_back(f.px(p.x, p.y));
+    if (m.loop) pts.push_back(pts.front());
+    cv::polylines(img, pts, false, kMover, 1, cv::LINE_AA);
+    const MoverState at = MoverPath(m).at(end_time);
+    if (m.radius > 0) {
+      cv::circle(img, f.px(at.x, at.y), std::max(1, static_cast<int>(m.radius * ppm)), kMover,
+                 cv::FILLED, cv::LINE_AA);
+    } else {
+      draw_polygon(img, f, OrientedRect{at.x, at.y, m.size_x / 2, m.size_y / 2, m.yaw}.corners(),
+                   kMover);
+    }
+  }
+  if (world.goal) {
+    const cv::Point g = f.px(world.goal->x, world.goal->y);
+    cv::circle(img, g, std::max(2, static_cast<int>(0.3 * ppm)), kGoal, 2, cv::LINE_AA);
+    cv::drawMarker(img, g, kGoal, cv::MARKER_CROSS, 10, 2);
   }
   draw_path(img, f, samples, false, kOdom, 1);
   draw_path(img, f, samples, true, kTrue, 2);
@@ -127,6 +157,8 @@ void write_trajectory_png(const std::string& path, const WorldSpec& world,
   legend(kTrue, "true path");
   legend(kOdom, "odometry");
   legend(kCollision, "collision (" + std::to_string(collisions.size()) + ")");
+  if (!world.movers.empty()) legend(kMover, "moving obstacle");
+  if (world.goal) legend(kGoal, "goal (0.3 m)");
   const int bar = static_cast<int>(std::lround(ppm));
   const int bx = 10, by = 38;
   cv::line(img, {bx, by}, {bx + bar, by}, kText, 2);

@@ -2,9 +2,10 @@
 
 namespace pmesh::sim {
 
-void TrajectoryRecorder::record(double time_s, const Pose2D& truth, const Pose2D& odometry_world) {
+void TrajectoryRecorder::record(double time_s, const Pose2D& truth, const Pose2D& odometry_world,
+                                const TruthExtras& extras) {
   if (!samples_.empty() && time_s - samples_.back().time_s < period_s_) return;
-  samples_.push_back({time_s, truth, odometry_world});
+  samples_.push_back({time_s, truth, odometry_world, extras});
 }
 
 }  // namespace pmesh::sim

@@ -3,16 +3,26 @@
 // own odometry (which SETO may reset) aligned to the start pose, so the two paths share an origin.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "sim_ode/world_spec.h"
 
 namespace pmesh::sim {
 
+// What the truth said at a sample besides the pose (the benchmark's metrics read it).
+struct TruthExtras {
+  double forward_speed = 0;        // m/s
+  double clearance = 0;            // metres, moving obstacles included
+  uint32_t static_collisions = 0;  // so far
+  uint32_t moving_collisions = 0;
+};
+
 struct TrajectorySample {
   double time_s = 0;
   Pose2D truth;
   Pose2D odometry;  // world frame, aligned to the start pose
+  TruthExtras extras;
 };
 
 class TrajectoryRecorder {
@@ -20,7 +30,8 @@ class TrajectoryRecorder {
   explicit TrajectoryRecorder(double period_s = 0.05) : period_s_(period_s) {}
 
   // Keeps the sample if `period_s` passed since the previous kept one.
-  void record(double time_s, const Pose2D& truth, const Pose2D& odometry_world);
+  void record(double time_s, const Pose2D& truth, const Pose2D& odometry_world,
+              const TruthExtras& extras = {});
   const std::vector<TrajectorySample>& samples() const { return samples_; }
 
  private:

@@ -15,6 +15,16 @@ TruthMonitor::TruthMonitor(const WorldSpec& spec, TruthConfig config) : config_(
     circles_.push_back({c.x, c.y, c.radius});
     circle_names_.push_back(c.name);
   }
+  first_mover_ = spec.boxes.size() + spec.cylinders.size();
+  movers_ = spec.movers;
+  for (const MoverSpec& m : movers_) {
+    const MoverState s = MoverPath(m).at(0);
+    mover_states_.push_back(s);
+  }
+}
+
+void TruthMonitor::set_mover_states(const std::vector<MoverState>& states) {
+  if (states.size() == mover_states_.size()) mover_states_ = states;
 }
 
 void TruthMonitor::on_contacts(double sim_time_s, const std::vector<BodyContact>& contacts,
@@ -26,7 +36,9 @@ void TruthMonitor::on_contacts(double sim_time_s, const std::vector<BodyContact>
     current_.push_back({c.x, c.y, obstacle_names[c.obstacle]});
     double& last = last_touch_[c.obstacle];
     if (last < 0 || sim_time_s - last > config_.episode_debounce_s) {
-      collisions_.push_back({sim_time_s, c.x, c.y, obstacle_names[c.obstacle]});
+      const bool moving = static_cast<size_t>(c.obstacle) >= first_mover_;
+      collisions_.push_back({sim_time_s, c.x, c.y, obstacle_names[c.obstacle], moving});
+      if (moving) ++moving_collisions_;
     }
     last = sim_time_s;
   }
@@ -49,6 +61,17 @@ double TruthMonitor::clearance_at(const Pose2D& pose, std::string* nearest) cons
     if (d < best) {
       best = d;
       name = &circle_names_[i];
+    }
+  }
+  for (size_t i = 0; i < movers_.size(); ++i) {
+    const MoverSpec& m = movers_[i];
+    const MoverState& at = mover_states_[i];
+    const double d =
+        m.radius > 0 ? distance(body, Circle{at.x, at.y, m.radius})
+                     : distance(body, OrientedRect{at.x, at.y, m.size_x / 2, m.size_y / 2, m.yaw});
+    if (d < best) {
+      best = d;
+      name = &m.name;
     }
   }
   if (nearest) *nearest = name ? *name : std::string();

@@ -44,7 +44,34 @@ World::World(const WorldSpec& spec, ContactParams params) : spec_(spec), params_
     names_.push_back(c.name);
     add(g, GeomTag::Kind::Obstacle, static_cast<int>(names_.size()) - 1);
   }
+  first_mover_ = static_cast<int>(names_.size());
+  mover_space_ = dSimpleSpaceCreate(nullptr);
+  for (const MoverSpec& m : spec.movers) {
+    dBodyID body = dBodyCreate(world_);
+    dBodySetKinematic(body);
+    dGeomID g = m.radius > 0 ? dCreateCylinder(mover_space_, m.radius, m.height)
+                             : dCreateBox(mover_space_, m.size_x, m.size_y, m.height);
+    dGeomSetBody(g, body);
+    dMatrix3 r;
+    dRFromAxisAndAngle(r, 0, 0, 1, m.radius > 0 ? 0 : m.yaw);
+    dBodySetRotation(body, r);
+    names_.push_back(m.name);
+    add(g, GeomTag::Kind::Obstacle, static_cast<int>(names_.size()) - 1);
+    mover_paths_.emplace_back(m);
+    mover_bodies_.push_back(body);
+    mover_states_.push_back({});
+  }
+  place_movers(0);
   ray_ = dCreateRay(nullptr, 1.0);
+}
+
+void World::place_movers(double time_s) {
+  for (size_t i = 0; i < mover_paths_.size(); ++i) {
+    const MoverState s = mover_paths_[i].at(time_s);
+    mover_states_[i] = s;
+    dBodySetPosition(mover_bodies_[i], s.x, s.y, spec_.movers[i].height / 2);
+    dBodySetLinearVel(mover_bodies_[i], s.vx, s.vy, 0);
+  }
 }
 
 World::~World() {
@@ -52,6 +79,7 @@ World::~World() {
   dJointGroupDestroy(contacts_);
   dSpaceDestroy(robot_space_);  // destroys the robot's geoms with it (cleanup mode on)
   dSpaceDestroy(static_space_);
+  dSpaceDestroy(mover_space_);
   dWorldDestroy(world_);
 }
 
@@ -60,10 +88,14 @@ void World::tag_robot_geom(dGeomID geom, GeomTag::Kind kind, dBodyID forward_bod
   dGeomSetData(geom, tags_.back().get());
 }
 
-void World::step(double dt) {
+void World::step(double dt, double time_s) {
   body_contacts_.clear();
+  if (!mover_paths_.empty()) place_movers(time_s);
   dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space_), reinterpret_cast<dGeomID>(static_space_),
                  this, &World::near_callback);
+  if (!mover_paths_.empty())
+    dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space_), reinterpret_cast<dGeomID>(mover_space_),
+                   this, &World::near_callback);
   dWorldQuickStep(world_, dt);
   dJointGroupEmpty(contacts_);
 }
@@ -131,6 +163,8 @@ std::optional<double> World::cast_ray(const double origin[3], const double direc
   dGeomRaySet(ray_, origin[0], origin[1], origin[2], direction[0], direction[1], direction[2]);
   ray_best_ = max_range + 1;
   dSpaceCollide2(ray_, reinterpret_cast<dGeomID>(static_space_), this, &World::ray_callback);
+  if (!mover_paths_.empty())
+    dSpaceCollide2(ray_, reinterpret_cast<dGeomID>(mover_space_), this, &World::ray_callback);
   if (ray_best_ > max_range) return std::nullopt;
   return ray_best_;
 }

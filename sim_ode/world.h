@@ -2,7 +2,8 @@
 // boxes and cylinders, each geom tagged with what it is. It steps the physics with a fixed step,
 // resolves contacts (wheels on the floor with direction-dependent friction, the robot's body
 // against obstacles) and reports the body's contacts of the last step, and it ray-casts against
-// the obstacles for the sonar model.
+// the obstacles for the sonar model. Moving obstacles are kinematic bodies: they follow their
+// paths whatever touches them, and the robot's body collides with them like with a wall.
 #pragma once
 
 #include <ode/ode.h>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sim_ode/mover_path.h"
 #include "sim_ode/ode_library.h"
 #include "sim_ode/world_spec.h"
 
@@ -49,8 +51,15 @@ class World {
   dSpaceID robot_space() const { return robot_space_; }
   void tag_robot_geom(dGeomID geom, GeomTag::Kind kind, dBodyID forward_body = nullptr);
 
-  // One fixed physics step: collide, build contact joints, integrate.
-  void step(double dt);
+  // One fixed physics step: collide, build contact joints, integrate. Moving obstacles are first
+  // placed where their paths have them at `time_s` (the step's start).
+  void step(double dt, double time_s = 0);
+
+  // Moving obstacles (WorldSpec::movers): obstacle indices from first_mover() on, in file order.
+  int first_mover() const { return first_mover_; }
+  bool is_mover(int obstacle) const { return obstacle >= first_mover_; }
+  const std::vector<MoverState>& mover_states() const { return mover_states_; }
+  void place_movers(double time_s);
 
   // The robot body's contacts with obstacles during the last step (never the floor).
   const std::vector<BodyContact>& body_contacts() const { return body_contacts_; }
@@ -73,6 +82,11 @@ class World {
   dWorldID world_ = nullptr;
   dSpaceID static_space_ = nullptr;
   dSpaceID robot_space_ = nullptr;
+  dSpaceID mover_space_ = nullptr;
+  std::vector<MoverPath> mover_paths_;
+  std::vector<dBodyID> mover_bodies_;
+  std::vector<MoverState> mover_states_;
+  int first_mover_ = 0;
   dJointGroupID contacts_ = nullptr;
   dGeomID ray_ = nullptr;
   std::vector<std::unique_ptr<GeomTag>> tags_;

@@ -211,7 +211,8 @@ WorldSpec parse_root(const YAML::Node& doc, const std::string& file) {
   Reader root(file, doc, "");
   if (!doc.IsMap())
     throw WorldFileError(file, line_of(doc), "(document)", "expected a mapping at the top level");
-  root.only_keys({"name", "gravity", "floor", "start", "walls", "boxes", "cylinders", "camera"});
+  root.only_keys({"name", "gravity", "floor", "start", "walls", "boxes", "cylinders", "camera",
+                  "goal", "movers", "doors", "generated"});
 
   WorldSpec spec;
   spec.source = file;
@@ -235,6 +236,17 @@ WorldSpec parse_root(const YAML::Node& doc, const std::string& file) {
   }
 
   if (root.has("camera")) parse_camera(root.child("camera"), spec.camera);
+  if (root.has("goal")) {
+    Reader goal = root.child("goal");
+    goal.only_keys({"x", "y"});
+    spec.goal = Point2D{goal.number("x", kCoordinate), goal.number("y", kCoordinate)};
+  }
+  if (root.has("generated")) {
+    Reader gen = root.child("generated");
+    gen.only_keys({"kind", "seed"});
+    spec.kind = gen.text("kind", "");
+    spec.seed = static_cast<uint64_t>(gen.number("seed", Range::closed(0, 9.007e15), 0.0));
+  }
 
   std::set<std::string> names;
   each_item(root, "walls", [&](const Reader& item, size_t i) {
@@ -282,6 +294,57 @@ WorldSpec parse_root(const YAML::Node& doc, const std::string& file) {
     cyl.height = item.number("height", kSize, 0.6);
     check_unique_name(item, cyl.name, names);
     spec.cylinders.push_back(cyl);
+  });
+  each_item(root, "movers", [&](const Reader& item, size_t i) {
+    item.only_keys(
+        {"name", "size", "radius", "height", "yaw_deg", "path", "speed", "loop", "start_delay"});
+    MoverSpec m;
+    m.name = item.text("name", "mover" + std::to_string(i));
+    if (item.has("radius") == item.has("size"))
+      item.fail(item.node(), "", "a mover needs either 'size: [x, y]' or 'radius'");
+    if (item.has("size")) {
+      const auto s = item.numbers("size", 2, "[x, y] in metres", kSize);
+      m.size_x = s[0];
+      m.size_y = s[1];
+    } else {
+      m.radius = item.number("radius", kSize);
+    }
+    m.height = item.number("height", kSize, 1.7);
+    m.yaw = item.number("yaw_deg", kAngle, 0.0) * kDegToRad;
+    m.speed = item.number("speed", Range::closed(0, 5, "m/s"), 0.5);
+    m.start_delay_s = item.number("start_delay", Range::closed(0, 1e6, "s"), 0.0);
+    const std::string loop = item.text("loop", "false");
+    if (loop != "true" && loop != "false")
+      item.fail(item.node()["loop"], "loop", "expected true or false, got '" + loop + "'");
+    m.loop = loop == "true";
+    const YAML::Node path = item.node()["path"];
+    if (!path.IsDefined() || !path.IsSequence() || path.size() < 2)
+      item.fail(path, "path", "expected a list of at least two [x, y] points");
+    for (size_t k = 0; k < path.size(); ++k) {
+      const std::string field = item.field() + ".path[" + std::to_string(k) + "]";
+      const YAML::Node pt = path[k];
+      if (!pt.IsSequence() || pt.size() != 2)
+        throw WorldFileError(item.file(), line_of(pt), field, "expected [x, y] in metres");
+      Point2D p;
+      for (int c = 0; c < 2; ++c) {
+        double v = 0;
+        if (!pt[c].IsScalar() || !YAML::convert<double>::decode(pt[c], v) || !std::isfinite(v) ||
+            !validation::range_error(v, kCoordinate).empty())
+          throw WorldFileError(item.file(), line_of(pt), field,
+                               "expected a finite number within " + kCoordinate.describe());
+        (c == 0 ? p.x : p.y) = v;
+      }
+      m.path.push_back(p);
+    }
+    check_unique_name(item, m.name, names);
+    spec.movers.push_back(m);
+  });
+  each_item(root, "doors", [&](const Reader& item, size_t i) {
+    item.only_keys({"name", "from", "to"});
+    const auto a = item.numbers("from", 2, "[x, y] in metres", kCoordinate);
+    const auto b = item.numbers("to", 2, "[x, y] in metres", kCoordinate);
+    spec.doors.push_back(
+        {item.text("name", "door" + std::to_string(i)), {a[0], a[1]}, {b[0], b[1]}});
   });
   const std::string problem = start_pose_problem(spec, spec.start);
   if (!problem.empty()) {

@@ -5,6 +5,9 @@ pmesh_add_unit_test(sim_ode_core_test
 pmesh_add_unit_test(sim_ode_simulation_test
   SOURCES simulation_test.cc position_commands_test.cc bump_rings_test.cc
   LIBS pmesh_sim_core)
+pmesh_add_unit_test(sim_ode_world_generator_test
+  SOURCES world_generator_test.cc moving_obstacle_test.cc run_metrics_test.cc
+  LIBS pmesh_sim_core)
 pmesh_add_unit_test(sim_ode_runner_test
   SOURCES sim_runner_test.cc
   LIBS pmesh_sim_runner)

@@ -1,0 +1,52 @@
+// avoid-metrics: one avoidance run's metrics (run_metrics.h) from its world file and the
+// trajectory CSV pioneer-sim wrote (--trajectory-csv), as one line of JSON or a CSV row. No DDS.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+
+#include "idl/validation/cli_checks.h"
+#include "sim_ode/run_metrics.h"
+#include "sim_ode/trajectory_csv.h"
+#include "sim_ode/world_loader.h"
+
+int main(int argc, char** argv) {
+  using pmesh::validation::checked;
+  using pmesh::validation::Range;
+  std::string world;
+  std::string trajectory;
+  pmesh::sim::MetricsOptions options;
+  CLI::App app{
+      "avoid-metrics: the avoidance benchmark's metrics of one run (collisions, clearance, speed, "
+      "stuck time, area visited, doors passed, goal) from its world file and trajectory CSV, as "
+      "one line of JSON"};
+  app.add_option("--world", world, "the run's world file")->required();
+  app.add_option("--trajectory", trajectory, "the trajectory CSV (pioneer-sim --trajectory-csv)")
+      ->required();
+  app.add_option("--goal-radius", options.goal_radius_m, "the goal is reached within this, m")
+      ->check(checked(Range::closed(0.01, 10, "m")))
+      ->capture_default_str();
+  app.add_option("--stuck-window", options.stuck_window_s,
+                 "stuck: no --stuck-progress metres of progress for this long, s")
+      ->check(checked(Range::above(0, 1e4, "s")))
+      ->capture_default_str();
+  app.add_option("--stuck-progress", options.stuck_progress_m, "see --stuck-window, m")
+      ->check(checked(Range::above(0, 100, "m")))
+      ->capture_default_str();
+  app.add_option("--clear-clearance", options.clear_clearance_m,
+                 "the way is clear when the clearance is at least this, m")
+      ->check(checked(Range::closed(0, 100, "m")))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const pmesh::sim::WorldSpec spec = pmesh::sim::load_world_file(world);
+    const auto samples = pmesh::sim::read_trajectory_csv(trajectory);
+    if (samples.empty()) throw std::runtime_error(trajectory + ": no samples");
+    std::printf(
+        "%s\n",
+        pmesh::sim::metrics_json(pmesh::sim::compute_run_metrics(spec, samples, options)).c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "avoid-metrics: %s\n", e.what());
+    return 1;
+  }
+}
