@@ -8,6 +8,7 @@ add_library(pmesh_fuzzy_core STATIC
   input_fusion.cc
   safety_policy.cc
   controller_core.cc
+  goal_tracker.cc
   scan_watchdog.cc
   evaluation_report.cc
   internal/fll_checks.cc

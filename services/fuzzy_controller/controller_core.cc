@@ -12,7 +12,21 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
       config_(std::move(config)),
       fusion_(config_.fusion),
       safety_(config_.safety),
-      watchdog_(config_.watchdog) {}
+      watchdog_(config_.watchdog) {
+  if (config_.goal && !engine_.seeks_goal())
+    throw RuleBaseError(engine_.origin() +
+                        ": a goal was given but the rule base has no 'goal_bearing' input (use a "
+                        "goal-seeking rule base, e.g. pioneer_goal.fll)");
+  if (!config_.goal && engine_.seeks_goal())
+    throw RuleBaseError(
+        engine_.origin() +
+        ": the rule base seeks a goal ('goal_bearing' input) but no goal was given");
+  if (config_.goal) goal_.emplace(*config_.goal);
+}
+
+void ControllerCore::on_odometry(const OdometrySnapshot& pose) {
+  if (goal_) goal_->on_odometry(pose);
+}
 
 Decision ControllerCore::stop(std::string reason) {
   Decision d;
@@ -47,9 +61,30 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
     return d;
   }
 
+  EngineInputs inputs{d.inputs.left_front.value_m, d.inputs.right_front.value_m,
+                      d.inputs.front.value_m};
+  goal_side_ = 0;
+  if (goal_) {
+    d.goal = goal_->view(now_ns);
+    if (!d.goal) {
+      d.mode = Mode::Stopped;
+      d.reason = "goal mode: no fresh odometry pose";
+      return d;
+    }
+    if (d.goal->reached) {
+      goal_->mark_reached();
+      char reason[80];
+      std::snprintf(reason, sizeof reason, "goal reached (%.2f m away)", d.goal->distance_m);
+      d.mode = Mode::Stopped;
+      d.reason = reason;
+      return d;
+    }
+    inputs.goal_bearing_rad = d.goal->bearing_rad;
+    goal_side_ = d.goal->bearing_rad >= 0 ? +1 : -1;
+  }
+
   const auto start = std::chrono::steady_clock::now();
-  EngineResult result = engine_.evaluate(
-      {d.inputs.left_front.value_m, d.inputs.right_front.value_m, d.inputs.front.value_m});
+  EngineResult result = engine_.evaluate(inputs);
   d.inference_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   d.fuzzy_left_mps = result.left_mps;
@@ -117,7 +152,9 @@ void ControllerCore::apply_turn_hold(Decision& d, const SonarSnapshot& sonar) {
   } else if (held_turn_ == 0) {
     // Start of a blockage: away from the nearer side, else towards the more open forward
     // sonars, else the preferred way.
-    held_turn_ = sides_differ ? away_from_nearer : more_open_side(sonar);
+    held_turn_ = sides_differ                                     ? away_from_nearer
+                 : (goal_side_ != 0 && config_.turn_towards_goal) ? goal_side_
+                                                                  : more_open_side(sonar);
   }
   const char* way = held_turn_ > 0 ? "left" : "right";
   if (engine_turn == held_turn_) return;

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "services/fuzzy_controller/fuzzy_engine.h"
+#include "services/fuzzy_controller/goal_tracker.h"
 #include "services/fuzzy_controller/input_fusion.h"
 #include "services/fuzzy_controller/safety_policy.h"
 #include "services/fuzzy_controller/scan_watchdog.h"
@@ -50,10 +51,17 @@ struct ControllerConfig {
   SafetyConfig safety;
   TurnHoldConfig turn_hold;
   ScanWatchdogConfig watchdog;
+  // Goal-seeking mode (an extension, not the published controller): the rule base must have the
+  // goal_bearing input. Without an odometry pose (or with a stale one) the robot stops; within
+  // reach of the goal it stops for good ("goal reached"). With turn_towards_goal, a blockage
+  // with both sides alike is turned towards the goal's side, not the preferred one.
+  std::optional<GoalConfig> goal;
+  bool turn_towards_goal = true;
 };
 
 struct Decision {
   uint64_t sonar_seq = 0;
+  std::optional<GoalView> goal;  // goal-seeking mode: where the goal was at this step
   uint64_t stereo_seq = 0;
   FusedInputs inputs;
   double fuzzy_left_mps = 0;  // the engine's output (0 when it did not run)
@@ -73,6 +81,10 @@ class ControllerCore {
   // One step at `now_ns` for a new scan and the latest stereo result (if any).
   Decision step(const SonarSnapshot& sonar, const std::optional<StereoSnapshot>& stereo,
                 int64_t now_ns);
+
+  // The latest odometry pose (goal-seeking mode; ignored otherwise).
+  void on_odometry(const OdometrySnapshot& pose);
+  bool goal_reached() const { return goal_ && goal_->reached(); }
 
   // A stop decided outside a step (no scan yet, shutdown).
   static Decision stop(std::string reason);
@@ -100,6 +112,8 @@ class ControllerCore {
   InputFusion fusion_;
   SafetyPolicy safety_;
   ScanWatchdog watchdog_;
+  std::optional<GoalTracker> goal_;
+  int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
   int held_turn_ = 0;  // the committed direction while blocked: +1 left, -1 right, 0 none
 };
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ControllerTrace.h"
+#include "RobotState.h"
 #include "SonarScan.h"
 #include "StereoObstacle.h"
 #include "WheelCommand.h"
@@ -159,8 +160,16 @@ int FuzzyControllerService::run() {
         ReaderOptions{.qos = std::nullopt,
                       .robot = config_.stereo_robot.empty() ? robot : config_.stereo_robot});
   }
+  // Goal-seeking mode: the odometry pose from RobotState (its age judged on arrival here).
+  std::optional<Reader<pmesh_RobotState>> odometry;
+  if (config_.controller.goal)
+    odometry.emplace(participant, ReaderOptions{.qos = std::nullopt, .robot = robot});
   Publisher publisher(participant);
   Executor executor;
+  if (odometry)
+    executor.add_reader(*odometry, [&](const pmesh_RobotState& s, const dds_sample_info_t&) {
+      core_.on_odometry({now_ns(), s.x_m, s.y_m, s.theta_rad});
+    });
   std::optional<StereoSnapshot> latest_stereo;
   uint64_t steps = 0;
 

@@ -74,6 +74,8 @@ FuzzyEngine::FuzzyEngine(std::unique_ptr<fl::Engine> engine, std::string origin,
   left_front_ = input(kLeftFront);
   right_front_ = input(kRightFront);
   front_ = input(kFront);
+  if (engine_->hasInputVariable(kGoalBearing))
+    goal_bearing_ = engine_->getInputVariable(kGoalBearing);
   left_wheel_ = output(kLeftWheel);
   right_wheel_ = output(kRightWheel);
   internal::check_fll_numbers(*engine_, fll, origin_);
@@ -141,6 +143,7 @@ EngineResult FuzzyEngine::evaluate(const EngineInputs& inputs) {
   left_front_->setValue(inputs.left_front_m);
   right_front_->setValue(inputs.right_front_m);
   front_->setValue(inputs.front_m);
+  if (goal_bearing_) goal_bearing_->setValue(inputs.goal_bearing_rad);
   engine_->process();
   EngineResult result;
   result.left_mps = left_wheel_->getValue();

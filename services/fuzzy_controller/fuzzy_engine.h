@@ -1,6 +1,7 @@
 // FuzzyEngine: the fuzzylite Mamdani engine of the controller, loaded from an FLL rule base,
 // that turns three distances (left front, right front, front; metres) into two wheel speeds
-// (m/s) and tells how strongly each rule fired. It knows nothing about sensors or DDS.
+// (m/s) and tells how strongly each rule fired; a goal-seeking rule base has a fourth input, the
+// bearing to the goal. It knows nothing about sensors or DDS.
 #pragma once
 
 #include <memory>
@@ -27,6 +28,9 @@ struct EngineInputs {
   double left_front_m = 0;
   double right_front_m = 0;
   double front_m = 0;
+  // Only for a rule base with the goal_bearing input (the goal-seeking one): where the goal lies,
+  // radians from the robot's heading, counter-clockwise (left) positive, in [-pi, pi].
+  double goal_bearing_rad = 0;
 };
 
 struct RuleFiring {
@@ -48,6 +52,8 @@ class FuzzyEngine {
   static constexpr const char* kFront = "front";
   static constexpr const char* kLeftWheel = "left_wheel";
   static constexpr const char* kRightWheel = "right_wheel";
+  // The optional fourth input of a goal-seeking rule base (rules/pioneer_goal.fll).
+  static constexpr const char* kGoalBearing = "goal_bearing";
 
   // Loads an FLL file; throws RuleBaseError naming the file (and line) on any problem.
   static FuzzyEngine from_file(const std::string& path);
@@ -66,6 +72,8 @@ class FuzzyEngine {
   double input_min() const;
   double input_max() const;
   std::size_t rule_count() const;
+  // The rule base has the goal_bearing input: it seeks a goal (ControllerConfig::goal).
+  bool seeks_goal() const { return goal_bearing_ != nullptr; }
 
   // One inference step. Inputs must be finite (the safety policy sees to that).
   EngineResult evaluate(const EngineInputs& inputs);
@@ -78,6 +86,7 @@ class FuzzyEngine {
   fl::InputVariable* left_front_ = nullptr;
   fl::InputVariable* right_front_ = nullptr;
   fl::InputVariable* front_ = nullptr;
+  fl::InputVariable* goal_bearing_ = nullptr;
   fl::OutputVariable* left_wheel_ = nullptr;
   fl::OutputVariable* right_wheel_ = nullptr;
 };

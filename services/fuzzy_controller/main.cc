@@ -24,10 +24,11 @@ constexpr Range kSonarIndex = Range::closed(0, 31);
 constexpr Range kDistance = Range::closed(0, 1000, "m");
 constexpr Range kAge = Range::above(0, 60, "s");
 
-int evaluate(const std::string& rules, const std::vector<double>& values) {
+int evaluate(const std::string& rules, const std::vector<double>& values, double bearing_deg) {
   try {
     pmesh::fuzzy::FuzzyEngine engine = pmesh::fuzzy::FuzzyEngine::from_file(rules);
-    const pmesh::fuzzy::EngineInputs inputs{values[0], values[1], values[2]};
+    pmesh::fuzzy::EngineInputs inputs{values[0], values[1], values[2]};
+    inputs.goal_bearing_rad = bearing_deg * M_PI / 180;
     std::cout << pmesh::fuzzy::format_evaluation(engine, inputs, engine.evaluate(inputs));
     return 0;
   } catch (const std::exception& e) {
@@ -49,6 +50,10 @@ int main(int argc, char** argv) {
   std::string preferred = "left";
   bool no_stereo = false;
   bool no_turn_hold = false;
+  std::vector<double> goal;
+  double eval_bearing = 0;
+  std::vector<double> goal_origin;
+  double goal_radius = 0.3;
 
   CLI::App app{
       "fuzzy-controller: fuzzy obstacle avoidance from sonar and stereo distances to wheel speeds"};
@@ -109,7 +114,43 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--no-turn-hold", no_turn_hold,
                "do not hold the turn when the rules cancel out with the front blocked");
+  app.add_option("--goal", goal,
+                 "goal-seeking mode (not the published controller): the goal X,Y in metres, in "
+                 "the odometry frame (or the world frame with --goal-origin); the rule base "
+                 "defaults to pioneer_goal.fll")
+      ->expected(2)
+      ->delimiter(',')
+      ->check(checked(Range::closed(-1e4, 1e4, "m")));
+  app.add_option("--goal-origin", goal_origin,
+                 "X,Y,THETA_DEG: the world pose of the odometry origin (the robot's start pose), "
+                 "when --goal is in world coordinates (ignored without --goal)")
+      ->expected(3)
+      ->delimiter(',')
+      ->check(checked(Range::closed(-1e4, 1e4)));
+  app.add_option("--eval-goal-bearing", eval_bearing,
+                 "with --eval and a goal-seeking rule base: the bearing to the goal, degrees, "
+                 "left positive")
+      ->check(checked(Range::closed(-180, 180, "degrees")))
+      ->capture_default_str();
+  app.add_option("--goal-radius", goal_radius, "the goal is reached within this distance, m")
+      ->check(checked(Range::closed(0.05, 10, "m")))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (!goal.empty()) {
+    pmesh::fuzzy::GoalConfig g;
+    g.x_m = goal[0];
+    g.y_m = goal[1];
+    if (!goal_origin.empty()) {
+      // World to odometry frame: relative to the start pose, turned by minus its heading.
+      const double th = goal_origin[2] * M_PI / 180;
+      const double dx = goal[0] - goal_origin[0], dy = goal[1] - goal_origin[1];
+      g.x_m = std::cos(th) * dx + std::sin(th) * dy;
+      g.y_m = -std::sin(th) * dx + std::cos(th) * dy;
+    }
+    g.reach_m = goal_radius;
+    config.controller.goal = g;
+    if (app.count("--rules") == 0) rules = "pioneer_goal.fll";
+  }
   if (safety.emergency_sonars.empty()) {
     // An empty list would switch the emergency stop off.
     std::fprintf(stderr, "fuzzy-controller: --emergency-sonars: give at least one sonar\n");
@@ -122,7 +163,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  if (!eval.empty()) return evaluate(rules, eval);
+  if (!eval.empty()) return evaluate(rules, eval, eval_bearing);
 
   config.use_stereo = !no_stereo;
   hold.enabled = !no_turn_hold;
