@@ -37,6 +37,7 @@ struct NumericFlag {
 const std::vector<Program>& programs() {
   static const std::vector<Program> list = {
       {"pioneer-sim", {}},
+      {"avoid-metrics", {}},
       {"sip-bridge", {}},
       {"fuzzy-controller", {}},
       {"pioneer-dashboard", {}},
