@@ -83,10 +83,12 @@ class Progress:
 
 
 def run_sweep(specs, out_dir, tree, resume=False, retry_failed=False, domain_base=215,
-              domain_count=16, judge=None, describe=None, log=print):
+              domain_count=16, judge=None, describe=None, log=print, run=None):
     """Runs every spec not done yet; returns {run_id: result} for the whole plan, in plan order.
     `judge(result)` may turn an ok result into 'flagged' (with a cause); `describe(result)` is
-    the one-line figures printed when a run ends."""
+    the one-line figures printed when a run ends. `run` runs one spec (default mesh_run.run_one,
+    with its arguments; another experiment's runs, e.g. avoid_run.run_one, take the same)."""
+    run = run or mesh_run.run_one
     out_dir = Path(out_dir)
     describe = describe or (lambda r: "")
     plan = [s.validate().to_dict() for s in specs]
@@ -120,7 +122,7 @@ def run_sweep(specs, out_dir, tree, resume=False, retry_failed=False, domain_bas
             domain = domains[(i - 1) % len(domains)]
             remaining = len(todo) - todo.index(spec)
             try:
-                result = mesh_run.run_one(
+                result = run(
                     spec, tree, out_dir / "runs" / spec.run_id, domain, domains,
                     on_progress=lambda m, i=i, spec=spec, r=remaining: progress.running(i, spec, m, r - 1),
                     log=log)

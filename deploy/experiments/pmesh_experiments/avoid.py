@@ -1,0 +1,436 @@
+"""`pioneer-mesh experiment avoid`: the avoidance benchmark (issue 18). Generates worlds of the
+asked kinds (pioneer-sim --generate, one file per kind and seed, kept in OUT/worlds so any run can
+be replayed), runs the mesh in each for a set simulated time with each asked controller
+(`published`: the three-input rule base; `goal`: the goal-seeking one, ending at the goal), and
+reports per run and per kind and controller: collisions (static, moving), minimum clearance, mean,
+95th-percentile and clear-way speed, distance, time stuck, share of free area visited, doors passed
+and goal reached with the time to it (avoid-metrics on the trajectory the simulator wrote).
+
+  pioneer-mesh experiment avoid --worlds corridor:10,room:5 --controller both --out DIR
+  pioneer-mesh experiment avoid --preset ci --out DIR          # the CI's short preset
+
+OUT holds plan.json, results.jsonl (one line a run; --resume continues), results.csv,
+summary.csv, summary.json, plots/*.png (gnuplot), report.md, report.html (with the worst runs'
+trajectory pictures) and runs/RUN_ID/ (profile, logs, trajectory.csv, trajectory.png, metrics).
+"""
+
+import argparse
+import csv
+import json
+import math
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from . import avoid_run, mesh_run, report, results as results_file, sweep
+
+KINDS = ("corridor", "room", "doorways", "office")
+PRESETS = {
+    # A few short runs: a corridor and an office, both controllers, sonar only, fast.
+    "ci": {"worlds": "corridor:1,office:1", "controller": "both",
+           "duration": 20.0, "speed": 4.0},
+    # The issue's benchmark.
+    "full": {"worlds": "corridor:50,room:50,doorways:50,office:50", "controller": "both",
+             "duration": 120.0, "speed": 2.0},
+}
+
+COLUMNS = [
+    ("run_id", "", lambda r: r["run_id"]),
+    ("kind", "", lambda r: r["spec"]["kind"]),
+    ("world_seed", "", lambda r: r["spec"]["world_seed"]),
+    ("controller", "", lambda r: r["spec"]["controller"]),
+    ("status", "", lambda r: r["status"]),
+    ("cause", "", lambda r: r.get("cause", "")),
+    ("duration", "s", lambda r: r["metrics"]["duration_s"]),
+    ("static_collisions", "", lambda r: r["metrics"]["static_collisions"]),
+    ("moving_collisions", "", lambda r: r["metrics"]["moving_collisions"]),
+    ("min_clearance", "m", lambda r: r["metrics"]["min_clearance_m"]),
+    ("mean_speed", "m/s", lambda r: r["metrics"]["mean_speed_mps"]),
+    ("p95_speed", "m/s", lambda r: r["metrics"]["p95_speed_mps"]),
+    ("clear_mean_speed", "m/s", lambda r: r["metrics"]["clear_mean_speed_mps"]),
+    ("distance", "m", lambda r: r["metrics"]["distance_m"]),
+    ("stuck", "s", lambda r: r["metrics"]["stuck_s"]),
+    ("stuck_share", "", lambda r: r["metrics"]["stuck_share"]),
+    ("visited_share", "", lambda r: r["metrics"]["visited_share"]),
+    ("doors", "", lambda r: r["metrics"]["doors"]),
+    ("doors_passed", "", lambda r: r["metrics"]["doors_passed"]),
+    ("wide_doors", "", lambda r: r["metrics"]["wide_doors"]),
+    ("wide_doors_passed", "", lambda r: r["metrics"]["wide_doors_passed"]),
+    ("goal_reached", "", lambda r: int(r["metrics"]["goal_reached"])),
+    ("time_to_goal", "s", lambda r: r["metrics"]["time_to_goal_s"]),
+    ("final_goal_distance", "m", lambda r: r["metrics"]["final_goal_distance_m"]),
+    ("real_time_factor", "", lambda r: r.get("real_time_factor")),
+    ("wall", "s", lambda r: r.get("wall_s")),
+]
+
+
+def parse_worlds(text):
+    out = []
+    for part in text.split(","):
+        kind, _, count = part.strip().partition(":")
+        if kind not in KINDS:
+            raise ValueError(f"--worlds: unknown kind '{kind}' (the kinds: {', '.join(KINDS)})")
+        try:
+            n = int(count)
+        except ValueError:
+            raise ValueError(f"--worlds: '{part}': expected KIND:COUNT, e.g. corridor:10")
+        if not 1 <= n <= 1000:
+            raise ValueError(f"--worlds: {part}: COUNT {n} not within [1, 1000]")
+        out.append((kind, n))
+    return out
+
+
+def generate(tree, kind, seed, out_dir, movers=True):
+    path = out_dir / f"{kind}_{seed}.yaml"
+    if path.exists():
+        return path
+    cmd = [str(tree.bin_dir / "pioneer-sim"), "--generate", kind, "--seed", str(seed),
+           "--out", str(path)] + ([] if movers else ["--no-movers"])
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=120)
+    if p.returncode != 0:
+        raise RuntimeError(f"pioneer-sim --generate {kind} --seed {seed}: {p.stderr.strip()}")
+    return path
+
+
+def build_plan(args, tree, out):
+    worlds_dir = out / "worlds"
+    worlds_dir.mkdir(parents=True, exist_ok=True)
+    controllers = ["published", "goal"] if args.controller == "both" else [args.controller]
+    specs = []
+    for kind, count in parse_worlds(args.worlds):
+        for k in range(count):
+            seed = args.seed_base + k
+            world = generate(tree, kind, seed, worlds_dir, movers=not args.no_movers)
+            start, goal = avoid_run.read_world_header(world)
+            for c in controllers:
+                specs.append(avoid_run.AvoidSpec(
+                    run_id=f"{kind}-{seed}-{c}", world=str(world), kind=kind, world_seed=seed,
+                    controller=c, duration_s=args.duration, speed=args.speed, seed=seed,
+                    camera=args.camera, goal=goal, start=start,
+                    params={"kind": kind, "seed": seed, "controller": c}).validate())
+    return specs
+
+
+def load_results(out):
+    path = out / "results.jsonl"
+    results = {}
+    if path.exists():
+        for n, line in enumerate(path.read_text().splitlines(), 1):
+            if line.strip():
+                try:
+                    r = json.loads(line)
+                except ValueError as e:
+                    raise RuntimeError(f"{path}:{n}: not a JSON line ({e}); remove it to resume")
+                results[r["run_id"]] = r
+    return results
+
+
+def describe(r):
+    m = r.get("metrics") or {}
+    if not m:
+        return "FAILED: " + r.get("cause", "")
+    goal = ""
+    if r["spec"]["controller"] == "goal":
+        goal = (f", goal in {m['time_to_goal_s']:.0f} s" if m["goal_reached"]
+                else f", goal not reached ({m['final_goal_distance_m']:.1f} m left)")
+    return (f"collisions {m['static_collisions']}+{m['moving_collisions']} moving, min clearance "
+            f"{m['min_clearance_m']:.2f} m, mean {m['mean_speed_mps']:.2f} m/s (clear "
+            f"{m['clear_mean_speed_mps']:.2f}), stuck {m['stuck_share'] * 100:.0f}%, doors "
+            f"{m['doors_passed']}/{m['doors']}{goal}")
+
+
+def run_plan(specs, out, tree, resume, domains, log=print):
+    """The runner core's sweep (progress, failures with causes, --resume) with avoid's runs."""
+    done = sweep.run_sweep(specs, out, tree, resume=resume, domain_base=domains[0],
+                           domain_count=len(domains), describe=describe, log=log,
+                           run=avoid_run.run_one)
+    return list(done.values())
+
+
+def _mean(xs):
+    xs = [x for x in xs if x is not None and not (isinstance(x, float) and math.isnan(x))]
+    return sum(xs) / len(xs) if xs else None
+
+
+def summarize(results):
+    """Per (kind, controller) and per controller over every kind."""
+    groups = {}
+    for r in results:
+        s = r["spec"]
+        for key in ((s["kind"], s["controller"]), ("all", s["controller"])):
+            groups.setdefault(key, []).append(r)
+    rows = []
+    for (kind, ctl), rs in sorted(groups.items(), key=lambda kv: (kv[0][0] == "all", kv[0])):
+        ok = [r for r in rs if r["status"] == "ok"]
+        m = [r["metrics"] for r in ok]
+        goal_worlds = [x for x in m if x["has_goal"]] if ctl == "goal" else []
+        doors = sum(x["wide_doors"] for x in m)
+        clear = [x["clear_mean_speed_mps"] for x in m if x["clear_mean_speed_mps"] >= 0]
+        rows.append({
+            "kind": kind, "controller": ctl, "runs": len(rs), "ok": len(ok),
+            "failed": len(rs) - len(ok),
+            "static_collisions": sum(x["static_collisions"] for x in m),
+            "runs_with_static_collision": sum(1 for x in m if x["static_collisions"] > 0),
+            "moving_collisions": sum(x["moving_collisions"] for x in m),
+            "min_clearance_m": min((x["min_clearance_m"] for x in m), default=None),
+            "mean_min_clearance_m": _mean([x["min_clearance_m"] for x in m]),
+            "mean_speed_mps": _mean([x["mean_speed_mps"] for x in m]),
+            "p95_speed_mps": _mean([x["p95_speed_mps"] for x in m]),
+            "clear_mean_speed_mps": _mean(clear),
+            "distance_m": _mean([x["distance_m"] for x in m]),
+            "stuck_share": _mean([x["stuck_share"] for x in m]),
+            "visited_share": _mean([x["visited_share"] for x in m]),
+            "wide_doors": doors,
+            "wide_doors_passed": sum(x["wide_doors_passed"] for x in m),
+            "goal_runs": len(goal_worlds),
+            "goals_reached": sum(1 for x in goal_worlds if x["goal_reached"]),
+            "time_to_goal_s": _mean([x["time_to_goal_s"] for x in goal_worlds if x["goal_reached"]]),
+        })
+    return rows
+
+
+def _fmt(v, d=2):
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.{d}f}"
+    return str(v)
+
+
+def table_markdown(rows):
+    head = ("| kind | controller | runs ok/all | static coll. (runs) | moving coll. | min clear. m "
+            "(mean) | mean speed m/s | p95 | clear-way speed | stuck % | visited % | wide doors "
+            "passed | goals reached | time to goal s |")
+    lines = [head, "|" + "---|" * 14]
+    for r in rows:
+        goals = f"{r['goals_reached']}/{r['goal_runs']}" if r["goal_runs"] else "-"
+        doors = f"{r['wide_doors_passed']}/{r['wide_doors']}" if r["wide_doors"] else "-"
+        lines.append(
+            f"| {r['kind']} | {r['controller']} | {r['ok']}/{r['runs']} | {r['static_collisions']} "
+            f"({r['runs_with_static_collision']}) | {r['moving_collisions']} | "
+            f"{_fmt(r['min_clearance_m'], 3)} ({_fmt(r['mean_min_clearance_m'], 3)}) | "
+            f"{_fmt(r['mean_speed_mps'], 3)} | {_fmt(r['p95_speed_mps'], 3)} | "
+            f"{_fmt(r['clear_mean_speed_mps'], 3)} | "
+            f"{_fmt(None if r['stuck_share'] is None else r['stuck_share'] * 100, 1)} | "
+            f"{_fmt(None if r['visited_share'] is None else r['visited_share'] * 100, 1)} | "
+            f"{doors} | {goals} | {_fmt(r['time_to_goal_s'], 1)} |")
+    return "\n".join(lines)
+
+
+def badness(r):
+    """For the worst runs: failures, static collisions, moving ones, goals missed, stuck time."""
+    m = r.get("metrics")
+    if not m:
+        return 1e9
+    missed = r["spec"]["controller"] == "goal" and m["has_goal"] and not m["goal_reached"]
+    return (m["static_collisions"] * 1000 + m["moving_collisions"] * 100 + missed * 50 +
+            m["stuck_share"] * 40 + max(0.0, 0.3 - m["min_clearance_m"]) * 10)
+
+
+def plots(out, rows):
+    """Clustered bars per kind: published vs goal, for four figures (gnuplot, when present)."""
+    gp = shutil.which("gnuplot")
+    if not gp:
+        return []
+    pdir = out / "plots"
+    pdir.mkdir(exist_ok=True)
+    kinds = [k for k in KINDS if any(r["kind"] == k for r in rows)]
+    ctls = [c for c in ("published", "goal") if any(r["controller"] == c for r in rows)]
+    made = []
+    for name, key, scale, ylabel in (("mean_speed", "mean_speed_mps", 1, "mean speed, m/s"),
+                                      ("clear_speed", "clear_mean_speed_mps", 1, "clear-way speed, m/s"),
+                                      ("stuck", "stuck_share", 100, "time stuck, %"),
+                                      ("min_clearance", "mean_min_clearance_m", 1, "mean minimum clearance, m")):
+        data = pdir / f"{name}.dat"
+        with data.open("w") as f:
+            f.write("kind " + " ".join(ctls) + "\n")
+            for k in kinds:
+                vals = []
+                for c in ctls:
+                    v = next((r[key] for r in rows if r["kind"] == k and r["controller"] == c), None)
+                    vals.append("NaN" if v is None else f"{v * scale:.4f}")
+                f.write(k + " " + " ".join(vals) + "\n")
+        png = pdir / f"{name}.png"
+        cols = " , ".join(f"'{data}' using {i + 2}:xtic(1) title columnheader({i + 2})"
+                          for i in range(len(ctls)))
+        script = (f"set terminal pngcairo size 640,400\nset output '{png}'\nset style data histograms\n"
+                  f"set style fill solid 0.8 border -1\nset ylabel '{ylabel}'\nset yrange [0:*]\n"
+                  f"set key top left\nset grid ytics\nplot {cols}\n")
+        p = subprocess.run([gp], input=script, text=True, stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, timeout=60)
+        if p.returncode == 0 and png.exists():
+            made.append(png)
+        else:
+            (pdir / f"{name}.err").write_text(p.stderr)
+    return made
+
+
+def write_outputs(out, results, log=print):
+    results_file.write_csv(out / "results.csv",
+                           [results_file.Column(n, u, get) for n, u, get in COLUMNS], results)
+    rows = summarize(results)
+    with (out / "summary.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()) if rows else ["kind"])
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+    failed = [{"run_id": r["run_id"], "cause": r.get("cause", "")} for r in results
+              if r["status"] != "ok"]
+    (out / "summary.json").write_text(json.dumps({"groups": rows, "failed": failed,
+                                                  "runs": len(results)}, indent=1) + "\n")
+    made = plots(out, rows)
+    worst = sorted((r for r in results), key=badness, reverse=True)[:6]
+    md = ["# Avoidance benchmark", "",
+          f"{len(results)} runs ({len(failed)} failed), written {time.strftime('%Y-%m-%d %H:%M')}.",
+          "", table_markdown(rows), ""]
+    if failed:
+        md += ["## Failed runs", ""] + [f"- `{f['run_id']}`: {f['cause']}" for f in failed] + [""]
+    if made:
+        md += ["## Plots", ""] + [f"![{p.stem}](plots/{p.name})" for p in made] + [""]
+    md += ["## Worst runs", ""]
+    for r in worst:
+        pic = Path(r.get("run_dir", "")) / "trajectory.png"
+        rel = pic.relative_to(out) if pic.exists() and out in pic.parents else None
+        md.append(f"- `{r['run_id']}` ({Path(r['spec']['world']).name}): {describe(r)}")
+        if rel:
+            md += ["", f"  ![{r['run_id']}]({rel})", ""]
+    (out / "report.md").write_text("\n".join(md) + "\n")
+    (out / "report.html").write_text(report.to_html("\n".join(md) + "\n"))
+    log(table_markdown(rows))
+    log(f"results: {out}/results.csv, summary.csv, summary.json, report.html")
+    return rows
+
+
+def consistency_problems(results):
+    """What the CI preset checks: every run ok and its figures computed and consistent."""
+    problems = []
+    for r in results:
+        m = r.get("metrics")
+        rid = r["run_id"]
+        if r["status"] != "ok" or not m:
+            problems.append(f"{rid}: {r['status']}: {r.get('cause', '')}")
+            continue
+        if not m["duration_s"] > 0:
+            problems.append(f"{rid}: no simulated time recorded")
+        if m["distance_m"] < 0.5:
+            problems.append(f"{rid}: the robot hardly moved ({m['distance_m']:.2f} m)")
+        if m["duration_s"] > 0 and abs(m["mean_speed_mps"] - m["distance_m"] / m["duration_s"]) > 1e-2:
+            problems.append(f"{rid}: mean speed is not distance / time")
+        if m["p95_speed_mps"] + 1e-9 < m["mean_speed_mps"] * 0.5 or m["p95_speed_mps"] > 1.3:
+            problems.append(f"{rid}: p95 speed {m['p95_speed_mps']} is implausible")
+        if not 0 <= m["stuck_share"] <= 1 or not 0 <= m["visited_share"] <= 1:
+            problems.append(f"{rid}: a share outside [0, 1]")
+        if m["doors_passed"] > m["doors"] or m["wide_doors_passed"] > m["wide_doors"]:
+            problems.append(f"{rid}: more doors passed than there are")
+        if not m["has_goal"]:
+            problems.append(f"{rid}: a generated world without a goal")
+        if m["goal_reached"] != (m["time_to_goal_s"] >= 0):
+            problems.append(f"{rid}: goal reached and time to goal disagree")
+        if r["spec"]["controller"] == "goal" and m["goal_reached"] and \
+                m["duration_s"] > m["time_to_goal_s"] + 2.0:
+            problems.append(f"{rid}: the run went on {m['duration_s'] - m['time_to_goal_s']:.1f} s "
+                            "after the goal was reached")
+    return problems
+
+
+def file_problems(out, results):
+    """Every output written: the CSV with a row a run, the summary, the report, each run's files."""
+    problems = []
+    for name in ("results.csv", "summary.csv", "summary.json", "report.md", "report.html"):
+        if not (out / name).exists():
+            problems.append(f"{name} was not written")
+    if (out / "results.csv").exists():
+        rows = (out / "results.csv").read_text().strip().splitlines()[1:]
+        if len(rows) != len(results):
+            problems.append(f"results.csv has {len(rows)} rows for {len(results)} runs")
+    for r in results:
+        run = Path(r.get("run_dir", out / "runs" / r["run_id"]))
+        for name in ("trajectory.csv", "trajectory.png", "metrics.json", "result.json"):
+            if not (run / name).exists():
+                problems.append(f"{r['run_id']}: {name} was not written")
+    return problems
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(prog="pioneer-mesh experiment avoid",
+                                 description=__doc__.split("\n\n")[0])
+    ap.add_argument("--worlds", help="KIND:COUNT[,...], kinds " + ", ".join(KINDS))
+    ap.add_argument("--controller", choices=("published", "goal", "both"))
+    ap.add_argument("--preset", choices=sorted(PRESETS), help="a ready set of the options")
+    ap.add_argument("--duration", type=float, help="simulated seconds a run (default 120)")
+    ap.add_argument("--speed", type=float, help="simulated seconds per wall second (default 2)")
+    ap.add_argument("--seed-base", type=int, default=1, help="the first world seed (default 1)")
+    ap.add_argument("--camera", action="store_true",
+                    help="with the stereo camera and stereo-depth (default: sonar only)")
+    ap.add_argument("--no-movers", action="store_true", help="worlds without moving obstacles")
+    ap.add_argument("--out", default=None, help="the sweep's folder (default build/experiments/avoid)")
+    ap.add_argument("--resume", action="store_true", help="continue the sweep in --out")
+    ap.add_argument("--fresh", action="store_true", help="remove what --out holds first")
+    ap.add_argument("--report-only", action="store_true", help="rewrite the outputs from results.jsonl")
+    ap.add_argument("--domains", default="195-214", help="DDS domains to use, A-B (default 195-214)")
+    ap.add_argument("--check", action="store_true",
+                    help="exit 1 unless every run is ok and its figures consistent (the CI preset)")
+    args = ap.parse_args(argv)
+    preset = PRESETS.get(args.preset, {})
+    args.worlds = args.worlds or preset.get("worlds")
+    args.controller = args.controller or preset.get("controller", "published")
+    args.duration = args.duration or preset.get("duration", 120.0)
+    args.speed = args.speed or preset.get("speed", 2.0)
+    if args.preset == "ci":
+        args.check = True
+    try:
+        if not args.worlds:
+            raise ValueError("--worlds KIND:COUNT[,...] or --preset NAME is needed")
+        parse_worlds(args.worlds)
+        if not 1 <= args.duration <= 86400 or not 0.001 <= args.speed <= 1000:
+            raise ValueError("--duration within [1, 86400] s and --speed within [0.001, 1000]")
+        a, _, b = args.domains.partition("-")
+        domains = list(range(int(a), int(b or a) + 1))
+        if not domains or not all(0 <= d <= 232 for d in domains):
+            raise ValueError(f"--domains {args.domains}: DDS domains within [0, 232]")
+        tree = _tree()
+        out = Path(args.out or (tree.root / "build" / "experiments" / "avoid")).resolve()
+        if args.fresh and out.exists():
+            shutil.rmtree(out)
+        out.mkdir(parents=True, exist_ok=True)
+        if args.report_only:
+            results = list(load_results(out).values())
+        else:
+            _check_built(tree, args.camera)
+            specs = build_plan(args, tree, out)
+            print(f"avoid: {len(specs)} runs ({args.worlds}, controller {args.controller}, "
+                  f"{args.duration:g} simulated s at {args.speed:g}x, "
+                  f"{'stereo' if args.camera else 'sonar only'}) in {out}", flush=True)
+            results = run_plan(specs, out, tree, args.resume, domains,
+                               log=lambda s: print(s, flush=True))
+        write_outputs(out, results)
+    except (ValueError, RuntimeError, OSError) as e:
+        print(f"experiment avoid: {e}", file=sys.stderr)
+        return 2
+    if args.check:
+        problems = consistency_problems(results) + file_problems(out, results)
+        for p in problems:
+            print(f"check: {p}", file=sys.stderr)
+        if problems:
+            return 1
+        print(f"check: {len(results)} runs ok, figures consistent")
+    return 0
+
+
+def _tree():
+    return mesh_run.Tree.find()
+
+
+def _check_built(tree, camera):
+    need = ["pioneer-sim", "sip-bridge", "fuzzy-controller", "avoid-metrics"] + \
+        (["stereo-depth"] if camera else [])
+    missing = [p for p in need if not (tree.bin_dir / p).exists()]
+    if missing:
+        raise RuntimeError(f"not built: {', '.join(missing)} (in {tree.bin_dir}; cmake --build "
+                           f"build --target {' '.join(missing)})")
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

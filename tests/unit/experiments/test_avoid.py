@@ -1,0 +1,114 @@
+"""Unit tests of the avoidance benchmark's runner (deploy/experiments/pmesh_experiments/avoid*.py):
+plans, profiles, summaries and the CI checks on made-up results; no mesh, no DDS."""
+
+import os
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+EXPERIMENTS = Path(os.environ.get("PMESH_EXPERIMENTS_DIR") or
+                   Path(__file__).resolve().parents[3] / "deploy" / "experiments")
+sys.path.insert(0, str(EXPERIMENTS))
+
+from pmesh_experiments import avoid, avoid_run  # noqa: E402
+
+
+def metrics(**kw):
+    m = {"duration_s": 60.0, "static_collisions": 0, "moving_collisions": 0,
+         "min_clearance_m": 0.3, "mean_speed_mps": 0.25, "p95_speed_mps": 0.35,
+         "clear_mean_speed_mps": 0.33, "clear_time_s": 30.0, "distance_m": 15.0, "stuck_s": 0.0,
+         "stuck_share": 0.0, "visited_share": 0.2, "doors": 2, "doors_passed": 1,
+         "door_crossings": 1, "wide_doors": 1, "wide_doors_passed": 1, "has_goal": True,
+         "goal_reached": False, "time_to_goal_s": -1.0, "final_goal_distance_m": 3.0}
+    m.update(kw)
+    return m
+
+
+def result(kind="corridor", controller="published", status="ok", **kw):
+    return {"run_id": f"{kind}-1-{controller}", "status": status, "cause": "",
+            "spec": {"kind": kind, "world_seed": 1, "controller": controller,
+                     "world": f"/w/{kind}_1.yaml"},
+            "metrics": metrics(**kw) if status == "ok" else None, "wall_s": 30.0}
+
+
+class AvoidPlan(unittest.TestCase):
+    def test_worlds_option(self):
+        self.assertEqual(avoid.parse_worlds("corridor:3,room:1"), [("corridor", 3), ("room", 1)])
+        for bad in ("maze:2", "corridor", "corridor:x", "room:0"):
+            with self.assertRaises(ValueError):
+                avoid.parse_worlds(bad)
+
+    def test_world_header(self):
+        with tempfile.TemporaryDirectory() as d:
+            p = Path(d, "w.yaml")
+            p.write_text("name: x\nstart: {x: 0.7, y: 0, theta_deg: 45}\ngoal: {x: 11.3, y: -1}\n")
+            self.assertEqual(avoid_run.read_world_header(p), ([0.7, 0.0, 45.0], [11.3, -1.0]))
+
+    def test_profile_published_sonar_only(self):
+        spec = avoid_run.AvoidSpec(run_id="r", world="/w/c.yaml", duration_s=30, speed=2).validate()
+        text = avoid_run.make_profile(spec, "/run", 19195)
+        self.assertIn("set port 19195", text)
+        self.assertIn("--no-camera", text)
+        self.assertIn("fuzzy-controller --no-stereo", text)
+        self.assertIn("--trajectory-csv /run/trajectory.csv", text)
+        self.assertNotIn("--goal", text)
+        self.assertNotIn("stereo-depth", text)
+
+    def test_profile_goal(self):
+        spec = avoid_run.AvoidSpec(run_id="r", world="/w/c.yaml", controller="goal",
+                                   goal=[11.3, 0], start=[0.7, 0, 0]).validate()
+        text = avoid_run.make_profile(spec, "/run", 19195)
+        self.assertIn("--end-at-goal 0.3", text)
+        self.assertIn("--goal 11.3,0 --goal-origin 0.7,0,0 --goal-radius 0.3", text)
+
+    def test_goal_controller_needs_a_goal(self):
+        with self.assertRaises(ValueError):
+            avoid_run.AvoidSpec(run_id="r", world="/w/c.yaml", controller="goal").validate()
+        with self.assertRaises(ValueError):
+            avoid_run.AvoidSpec(run_id="r", world="/w/c d.yaml").validate()
+
+
+class AvoidSummary(unittest.TestCase):
+    def test_groups_and_totals(self):
+        rs = [result(), result(static_collisions=2), result("room", "goal", goal_reached=True,
+                                                              time_to_goal_s=40.0),
+              result("room", "goal", status="failed")]
+        rows = {(r["kind"], r["controller"]): r for r in avoid.summarize(rs)}
+        c = rows[("corridor", "published")]
+        self.assertEqual((c["runs"], c["ok"], c["static_collisions"],
+                          c["runs_with_static_collision"]), (2, 2, 2, 1))
+        g = rows[("room", "goal")]
+        self.assertEqual((g["runs"], g["ok"], g["failed"], g["goals_reached"], g["goal_runs"]),
+                         (2, 1, 1, 1, 1))
+        self.assertAlmostEqual(g["time_to_goal_s"], 40.0)
+        self.assertIn(("all", "published"), rows)
+        self.assertIn("| corridor | published | 2/2 | 2 (1) |", avoid.table_markdown(avoid.summarize(rs)))
+
+    def test_consistency(self):
+        self.assertEqual(avoid.consistency_problems([result()]), [])
+        bad = [result(distance_m=0.1, mean_speed_mps=0.5 / 60), result(stuck_share=1.5),
+               result(doors_passed=3), result(goal_reached=True, time_to_goal_s=-1),
+               result(status="failed")]
+        problems = avoid.consistency_problems(bad)
+        self.assertEqual(len(problems), 5, problems)
+
+    def test_worst_first(self):
+        rs = [result(), result(static_collisions=1), result(stuck_share=0.5)]
+        worst = sorted(rs, key=avoid.badness, reverse=True)
+        self.assertEqual(worst[0]["metrics"]["static_collisions"], 1)
+
+    def test_outputs(self):
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d)
+            rs = [result(), result("office", "goal", goal_reached=True, time_to_goal_s=50.0)]
+            avoid.write_outputs(out, rs, log=lambda s: None)
+            rows = (out / "results.csv").read_text().splitlines()
+            self.assertEqual(len(rows), 3)
+            self.assertIn("time_to_goal [s]", rows[0])
+            self.assertIn("<table>", (out / "report.html").read_text())
+            self.assertTrue((out / "summary.json").exists())
+
+
+if __name__ == "__main__":
+    unittest.main()
