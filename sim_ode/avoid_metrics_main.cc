@@ -32,8 +32,13 @@ int main(int argc, char** argv) {
   app.add_option("--stuck-progress", options.stuck_progress_m, "see --stuck-window, m")
       ->check(checked(Range::above(0, 100, "m")))
       ->capture_default_str();
+  app.add_option("--clear-front", options.clear_front_m,
+                 "the way is clear when nothing static is ahead (the camera's front region) "
+                 "nearer than this, m, and ...")
+      ->check(checked(Range::closed(0, 100, "m")))
+      ->capture_default_str();
   app.add_option("--clear-clearance", options.clear_clearance_m,
-                 "the way is clear when the clearance is at least this, m")
+                 "... nothing at all is nearer than this, m")
       ->check(checked(Range::closed(0, 100, "m")))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);

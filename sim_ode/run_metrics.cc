@@ -97,7 +97,10 @@ RunMetrics compute_run_metrics(const WorldSpec& world, const std::vector<Traject
     const double d = std::hypot(s[i].truth.x - s[i - 1].truth.x, s[i].truth.y - s[i - 1].truth.y);
     m.distance_m += d;
     if (dt > 0) speeds.push_back(d / dt);
-    if (dt > 0 && s[i - 1].extras.clearance >= o.clear_clearance_m) {
+    const TruthExtras& e = s[i - 1].extras;
+    const bool clear = e.clearance >= o.clear_clearance_m &&
+                       (e.front_distance < 0 || e.front_distance >= o.clear_front_m);
+    if (dt > 0 && clear) {
       m.clear_time_s += dt;
       clear_distance += d;
     }

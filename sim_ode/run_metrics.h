@@ -5,7 +5,8 @@
 //                    count whoever hit whom)
 //   clearance        the minimum over the run (moving obstacles included)
 //   speed            mean = distance / time; p95 of the speed between samples; "clear" = the mean
-//                    over the samples whose clearance is at least clear_clearance_m (the way clear)
+//                    over the samples where the way is clear (nothing in the front region nearer
+//                    than clear_front_m, nothing at all nearer than clear_clearance_m)
 //   stuck            time inside windows of stuck_window_s in which the robot never got
 //                    stuck_progress_m away from where the window began
 //   visited          share of the reachable free area (FreeSpaceGrid from the start) that came
@@ -28,7 +29,8 @@ namespace pmesh::sim {
 struct MetricsOptions {
   double stuck_window_s = 10;
   double stuck_progress_m = 0.2;
-  double clear_clearance_m = 1.0;
+  double clear_front_m = 1.5;      // the way is clear: nothing static ahead this near ...
+  double clear_clearance_m = 0.4;  // ... and nothing at all this near
   double coverage_radius_m = 0.5;
   double goal_radius_m = 0.3;
   double wide_door_m = 0.8;  // doors at least this wide are counted apart (the goal: all passed)

@@ -35,7 +35,8 @@ Simulation::Simulation(const WorldSpec& spec, SimConfig config)
   // seed and commands give the same trajectory.
   dRandSetSeed(static_cast<unsigned long>(config.seed));
   truth_.on_pose(robot_.pose());
-  trajectory_.record(0, robot_.pose(), start_, {0, truth_.clearance(), 0, 0});
+  trajectory_.record(0, robot_.pose(), start_,
+                     {0, truth_.clearance(), 0, 0, front_distance_now(robot_.pose())});
 }
 
 void Simulation::step() {
@@ -88,7 +89,7 @@ void Simulation::step() {
         {odometry_world_.x_mm() / 1000, odometry_world_.y_mm() / 1000, odometry_world_.theta_rad()},
         {robot_.forward_speed(), truth_.clearance(),
          truth_.collision_count() - truth_.moving_collision_count(),
-         truth_.moving_collision_count()});
+         truth_.moving_collision_count(), front_distance_now(pose)});
   }
   sonar_.update(world_, pose, now);
 }
@@ -98,6 +99,13 @@ void Simulation::run_for(double seconds) {
                                       std::chrono::duration<double>(seconds));
   while (sim_time() < until)
     step();
+}
+
+double Simulation::front_distance_now(const Pose2D& pose) const {
+  const StereoRigSpec& cam = spec().camera;
+  const auto d = true_front_distance(
+      spec(), pose, {cam.front_min_forward, cam.front_max_range, cam.front_half_width});
+  return d ? *d : -1;
 }
 
 TruthState Simulation::truth_state() const {

@@ -102,6 +102,8 @@ class Simulation : public RobotPort {
   OdometryPose odometry_pose() const;
 
  private:
+  double front_distance_now(const Pose2D& pose) const;  // -1: nothing ahead
+
   struct StallDetector {
     double since_s = -1;
     bool stalled = false;

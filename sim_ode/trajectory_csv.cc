@@ -10,7 +10,7 @@ namespace pmesh::sim {
 namespace {
 constexpr const char* kHeader =
     "t_s,x_m,y_m,theta_rad,odom_x_m,odom_y_m,odom_theta_rad,speed_mps,clearance_m,"
-    "static_collisions,moving_collisions";
+    "static_collisions,moving_collisions,front_distance_m";
 }  // namespace
 
 void write_trajectory_csv(const std::string& path, const std::vector<TrajectorySample>& samples) {
@@ -18,10 +18,10 @@ void write_trajectory_csv(const std::string& path, const std::vector<TrajectoryS
   if (!f) throw std::runtime_error(path + ": cannot write the trajectory CSV");
   std::fprintf(f, "%s\n", kHeader);
   for (const TrajectorySample& s : samples) {
-    std::fprintf(f, "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%u,%u\n", s.time_s, s.truth.x,
-                 s.truth.y, s.truth.theta, s.odometry.x, s.odometry.y, s.odometry.theta,
+    std::fprintf(f, "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%u,%u,%.3f\n", s.time_s,
+                 s.truth.x, s.truth.y, s.truth.theta, s.odometry.x, s.odometry.y, s.odometry.theta,
                  s.extras.forward_speed, s.extras.clearance, s.extras.static_collisions,
-                 s.extras.moving_collisions);
+                 s.extras.moving_collisions, s.extras.front_distance);
   }
   if (std::fclose(f) != 0) throw std::runtime_error(path + ": error writing the trajectory CSV");
 }
@@ -39,8 +39,8 @@ std::vector<TrajectorySample> read_trajectory_csv(const std::string& path) {
     ++number;
     if (line.empty()) continue;
     std::stringstream row(line);
-    double v[11];
-    for (int i = 0; i < 11; ++i) {
+    double v[12];
+    for (int i = 0; i < 12; ++i) {
       std::string cell;
       std::getline(row, cell, ',');
       char* end = nullptr;
@@ -53,7 +53,7 @@ std::vector<TrajectorySample> read_trajectory_csv(const std::string& path) {
     s.time_s = v[0];
     s.truth = {v[1], v[2], v[3]};
     s.odometry = {v[4], v[5], v[6]};
-    s.extras = {v[7], v[8], static_cast<uint32_t>(v[9]), static_cast<uint32_t>(v[10])};
+    s.extras = {v[7], v[8], static_cast<uint32_t>(v[9]), static_cast<uint32_t>(v[10]), v[11]};
     out.push_back(s);
   }
   return out;

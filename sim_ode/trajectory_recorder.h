@@ -16,6 +16,7 @@ struct TruthExtras {
   double clearance = 0;            // metres, moving obstacles included
   uint32_t static_collisions = 0;  // so far
   uint32_t moving_collisions = 0;
+  double front_distance = -1;  // the nearest static obstacle ahead (front_distance_truth); -1 none
 };
 
 struct TrajectorySample {
