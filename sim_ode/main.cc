@@ -306,6 +306,7 @@ int main(int argc, char** argv) {
                    },
                    [&](const pmesh::sim::Simulation& s) { truth.publish(s); });
     server.poll(sim.sim_time());  // let the stop reach a client's last SIP
+    sim.record_final_sample();    // the instant the run ended (at the goal, say) is in the picture
     spdlog::info("{}", summary.line());
     spdlog::info("{}", pmesh::sim::arcos_summary(server.stats()));
     if (camera) {

@@ -94,6 +94,19 @@ void Simulation::step() {
   sonar_.update(world_, pose, now);
 }
 
+void Simulation::record_final_sample() {
+  const Pose2D pose = robot_.pose();
+  truth_.set_mover_states(world_.mover_states());
+  truth_.on_pose(pose);
+  trajectory_.record(
+      sim_seconds(), pose,
+      {odometry_world_.x_mm() / 1000, odometry_world_.y_mm() / 1000, odometry_world_.theta_rad()},
+      {robot_.forward_speed(), truth_.clearance(),
+       truth_.collision_count() - truth_.moving_collision_count(), truth_.moving_collision_count(),
+       front_distance_now(pose)},
+      true);
+}
+
 void Simulation::run_for(double seconds) {
   const auto until = sim_time() + std::chrono::duration_cast<std::chrono::nanoseconds>(
                                       std::chrono::duration<double>(seconds));

@@ -61,6 +61,8 @@ class Simulation : public RobotPort {
 
   void step();                   // one physics step
   void run_for(double seconds);  // whole steps covering `seconds`
+  // Records the trajectory's sample of this instant whatever the sampling period (at the end).
+  void record_final_sample();
 
   std::chrono::nanoseconds sim_time() const { return config_.step * steps_; }
   double sim_seconds() const { return std::chrono::duration<double>(sim_time()).count(); }

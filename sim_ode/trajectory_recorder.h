@@ -30,9 +30,10 @@ class TrajectoryRecorder {
  public:
   explicit TrajectoryRecorder(double period_s = 0.05) : period_s_(period_s) {}
 
-  // Keeps the sample if `period_s` passed since the previous kept one.
+  // Keeps the sample if `period_s` passed since the previous kept one, or if `force` (the run's
+  // last instant: a run that ends at its goal must have the sample that reached it).
   void record(double time_s, const Pose2D& truth, const Pose2D& odometry_world,
-              const TruthExtras& extras = {});
+              const TruthExtras& extras = {}, bool force = false);
   const std::vector<TrajectorySample>& samples() const { return samples_; }
 
  private:

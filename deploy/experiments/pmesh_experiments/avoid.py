@@ -58,8 +58,8 @@ COLUMNS = [
     ("doors_passed", "", lambda r: r["metrics"]["doors_passed"]),
     ("wide_doors", "", lambda r: r["metrics"]["wide_doors"]),
     ("wide_doors_passed", "", lambda r: r["metrics"]["wide_doors_passed"]),
-    ("goal_reached", "", lambda r: int(r["metrics"]["goal_reached"])),
-    ("time_to_goal", "s", lambda r: r["metrics"]["time_to_goal_s"]),
+    ("goal_reached", "", lambda r: int(goal_of(r)[0])),
+    ("time_to_goal", "s", lambda r: goal_of(r)[1]),
     ("final_goal_distance", "m", lambda r: r["metrics"]["final_goal_distance_m"]),
     ("real_time_factor", "", lambda r: r.get("real_time_factor")),
     ("wall", "s", lambda r: r.get("wall_s")),
@@ -127,13 +127,24 @@ def load_results(out):
     return results
 
 
+def goal_of(r):
+    """(reached, time to goal): the trajectory's, or the simulator's when it ended the run at the
+    goal between two trajectory samples (runs before the final sample was recorded)."""
+    m = r.get("metrics") or {}
+    if m.get("goal_reached"):
+        return True, m["time_to_goal_s"]
+    t = r.get("sim_goal_time_s")
+    return (True, t) if t is not None else (False, -1.0)
+
+
 def describe(r):
     m = r.get("metrics") or {}
     if not m:
         return "FAILED: " + r.get("cause", "")
     goal = ""
     if r["spec"]["controller"] == "goal":
-        goal = (f", goal in {m['time_to_goal_s']:.0f} s" if m["goal_reached"]
+        reached, t = goal_of(r)
+        goal = (f", goal in {t:.0f} s" if reached
                 else f", goal not reached ({m['final_goal_distance_m']:.1f} m left)")
     return (f"collisions {m['static_collisions']}+{m['moving_collisions']} moving, min clearance "
             f"{m['min_clearance_m']:.2f} m, mean {m['mean_speed_mps']:.2f} m/s (clear "
@@ -165,7 +176,7 @@ def summarize(results):
     for (kind, ctl), rs in sorted(groups.items(), key=lambda kv: (kv[0][0] == "all", kv[0])):
         ok = [r for r in rs if r["status"] == "ok"]
         m = [r["metrics"] for r in ok]
-        goal_worlds = [x for x in m if x["has_goal"]] if ctl == "goal" else []
+        goals = [goal_of(r) for r in ok if r["metrics"]["has_goal"]] if ctl == "goal" else []
         doors = sum(x["wide_doors"] for x in m)
         clear = [x["clear_mean_speed_mps"] for x in m if x["clear_mean_speed_mps"] >= 0]
         rows.append({
@@ -184,9 +195,9 @@ def summarize(results):
             "visited_share": _mean([x["visited_share"] for x in m]),
             "wide_doors": doors,
             "wide_doors_passed": sum(x["wide_doors_passed"] for x in m),
-            "goal_runs": len(goal_worlds),
-            "goals_reached": sum(1 for x in goal_worlds if x["goal_reached"]),
-            "time_to_goal_s": _mean([x["time_to_goal_s"] for x in goal_worlds if x["goal_reached"]]),
+            "goal_runs": len(goals),
+            "goals_reached": sum(1 for reached, _ in goals if reached),
+            "time_to_goal_s": _mean([t for reached, t in goals if reached]),
         })
     return rows
 
@@ -224,7 +235,7 @@ def badness(r):
     m = r.get("metrics")
     if not m:
         return 1e9
-    missed = r["spec"]["controller"] == "goal" and m["has_goal"] and not m["goal_reached"]
+    missed = r["spec"]["controller"] == "goal" and m["has_goal"] and not goal_of(r)[0]
     return (m["static_collisions"] * 1000 + m["moving_collisions"] * 100 + missed * 50 +
             m["stuck_share"] * 40 + max(0.0, 0.3 - m["min_clearance_m"]) * 10)
 
@@ -328,9 +339,9 @@ def consistency_problems(results):
             problems.append(f"{rid}: a generated world without a goal")
         if m["goal_reached"] != (m["time_to_goal_s"] >= 0):
             problems.append(f"{rid}: goal reached and time to goal disagree")
-        if r["spec"]["controller"] == "goal" and m["goal_reached"] and \
-                m["duration_s"] > m["time_to_goal_s"] + 2.0:
-            problems.append(f"{rid}: the run went on {m['duration_s'] - m['time_to_goal_s']:.1f} s "
+        reached, t = goal_of(r)
+        if r["spec"]["controller"] == "goal" and reached and m["duration_s"] > t + 2.0:
+            problems.append(f"{rid}: the run went on {m['duration_s'] - t:.1f} s "
                             "after the goal was reached")
     return problems
 

@@ -197,7 +197,9 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
         m = re.search(r"\(([0-9.]+)x\)", result["sim_summary"]) or \
             re.search(r"real-time factor ([0-9.]+)", result["sim_summary"])
         result["real_time_factor"] = float(m.group(1)) if m else None
-        result["goal_logged"] = "goal reached" in log_text
+        # The simulator's own word (it checks every 10 ms; the trajectory every 50 ms).
+        g = re.search(r"goal reached at ([0-9.]+) s", log_text)
+        result["sim_goal_time_s"] = float(g.group(1)) if g else None
         (run_dir / "result.json").write_text(json.dumps(result, indent=1) + "\n")
     trajectory = run_dir / "trajectory.csv"
     if not trajectory.exists():

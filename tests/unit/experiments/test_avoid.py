@@ -93,6 +93,14 @@ class AvoidSummary(unittest.TestCase):
         problems = avoid.consistency_problems(bad)
         self.assertEqual(len(problems), 5, problems)
 
+    def test_goal_from_the_simulator_when_the_last_sample_missed_it(self):
+        r = result("corridor", "goal", final_goal_distance_m=0.301)
+        self.assertEqual(avoid.goal_of(r), (False, -1.0))
+        r["sim_goal_time_s"] = 45.8
+        self.assertEqual(avoid.goal_of(r), (True, 45.8))
+        rows = {(x["kind"], x["controller"]): x for x in avoid.summarize([r])}
+        self.assertEqual(rows[("corridor", "goal")]["goals_reached"], 1)
+
     def test_worst_first(self):
         rs = [result(), result(static_collisions=1), result(stuck_share=0.5)]
         worst = sorted(rs, key=avoid.badness, reverse=True)

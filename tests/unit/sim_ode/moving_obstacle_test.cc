@@ -127,6 +127,20 @@ movers:
   EXPECT_LT(nearest, 1.4);
 }
 
+TEST(TrajectoryRecorder, TheFinalSampleIsKeptWhateverThePeriod) {
+  // A run that ends at its goal between two samples must still have the instant it reached it
+  // (regression: a goal run ended by the simulator within 0.3 m had its last sample at 0.301 m).
+  Simulation sim(crossing());
+  sim.run_for(1.02);
+  const double last = sim.trajectory().samples().back().time_s;
+  sim.record_final_sample();
+  EXPECT_GT(sim.trajectory().samples().back().time_s, last);
+  EXPECT_NEAR(sim.trajectory().samples().back().time_s, sim.sim_seconds(), 1e-9);
+  const size_t n = sim.trajectory().samples().size();
+  sim.record_final_sample();  // the same instant twice is one sample
+  EXPECT_EQ(sim.trajectory().samples().size(), n);
+}
+
 TEST(TrajectoryCsv, RoundTrips) {
   Simulation sim(crossing());
   sim.run_for(4.5);
