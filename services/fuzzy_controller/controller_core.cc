@@ -107,8 +107,34 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
   if (!d.inputs.note.empty()) d.reason += ": " + d.inputs.note;
   d.left_mps = d.fuzzy_left_mps;
   d.right_mps = d.fuzzy_right_mps;
+  if (wait_for_clear(d, now_ns)) return d;
   apply_turn_hold(d, sonar);
   return d;
+}
+
+bool ControllerCore::wait_for_clear(Decision& d, int64_t now_ns) {
+  if (!goal_ || !d.goal || config_.wait_when_blocked_s <= 0) return false;
+  const TurnHoldConfig& c = config_.turn_hold;
+  const double front = d.inputs.front.value_m;
+  if (front >= c.release_front_m) blocked_since_ns_ = -1;  // open again: the next blockage waits
+  const bool blocked = front < c.blocked_front_m;
+  if (!blocked || held_turn_ != 0) return false;
+  const bool goal_ahead = std::abs(d.goal->bearing_rad) <= config_.wait_goal_ahead_rad;
+  const double near_side = 0.5;  // the rule bases' "near" ends there
+  const bool sides_open =
+      d.inputs.left_front.value_m >= near_side && d.inputs.right_front.value_m >= near_side;
+  if (!goal_ahead || !sides_open) return false;
+  if (blocked_since_ns_ < 0) blocked_since_ns_ = now_ns;
+  const double waited = static_cast<double>(now_ns - blocked_since_ns_) * 1e-9;
+  if (waited >= config_.wait_when_blocked_s) return false;
+  d.left_mps = 0;
+  d.right_mps = 0;
+  char why[96];
+  std::snprintf(why, sizeof why,
+                "; front blocked, goal ahead: waiting %.1f of %.1f s for it to clear", waited,
+                config_.wait_when_blocked_s);
+  d.reason += why;
+  return true;
 }
 
 int ControllerCore::more_open_side(const SonarSnapshot& sonar) const {

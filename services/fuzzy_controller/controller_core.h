@@ -57,6 +57,11 @@ struct ControllerConfig {
   // with both sides alike is turned towards the goal's side, not the preferred one.
   std::optional<GoalConfig> goal;
   bool turn_towards_goal = true;
+  // Goal mode only, 0 = off: with the front blocked, the goal ahead (within wait_goal_ahead_rad)
+  // and neither side near, first stand still up to this long for the front to clear (a person
+  // crossing the robot's path goes on; a wall does not, and the turn hold then turns as usual).
+  double wait_when_blocked_s = 0;
+  double wait_goal_ahead_rad = 0.6;
 };
 
 struct Decision {
@@ -114,6 +119,9 @@ class ControllerCore {
   ScanWatchdog watchdog_;
   std::optional<GoalTracker> goal_;
   int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
+  bool wait_for_clear(Decision& d, int64_t now_ns);
+
+  int64_t blocked_since_ns_ = -1;  // goal-mode wait: when this blockage began; -1 none
   int held_turn_ = 0;  // the committed direction while blocked: +1 left, -1 right, 0 none
 };
 

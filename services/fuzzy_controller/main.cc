@@ -132,6 +132,11 @@ int main(int argc, char** argv) {
                  "left positive")
       ->check(checked(Range::closed(-180, 180, "degrees")))
       ->capture_default_str();
+  app.add_option("--wait-when-blocked", config.controller.wait_when_blocked_s,
+                 "goal mode: with the front blocked, the goal ahead and the sides open, stand "
+                 "still up to this long for the way to clear before turning, s (0: never)")
+      ->check(checked(Range::closed(0, 60, "s")))
+      ->capture_default_str();
   app.add_option("--goal-radius", goal_radius, "the goal is reached within this distance, m")
       ->check(checked(Range::closed(0.05, 10, "m")))
       ->capture_default_str();

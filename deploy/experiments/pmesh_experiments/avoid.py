@@ -40,7 +40,7 @@ COLUMNS = [
     ("run_id", "", lambda r: r["run_id"]),
     ("kind", "", lambda r: r["spec"]["kind"]),
     ("world_seed", "", lambda r: r["spec"]["world_seed"]),
-    ("controller", "", lambda r: r["spec"]["controller"]),
+    ("controller", "", lambda r: label_of(r)),
     ("status", "", lambda r: r["status"]),
     ("cause", "", lambda r: r.get("cause", "")),
     ("duration", "s", lambda r: r["metrics"]["duration_s"]),
@@ -105,11 +105,13 @@ def build_plan(args, tree, out):
             world = generate(tree, kind, seed, worlds_dir, movers=not args.no_movers)
             start, goal = avoid_run.read_world_header(world)
             for c in controllers:
+                label = f"{c}+{args.tag}" if args.tag else c
                 specs.append(avoid_run.AvoidSpec(
-                    run_id=f"{kind}-{seed}-{c}", world=str(world), kind=kind, world_seed=seed,
+                    run_id=f"{kind}-{seed}-{label}", world=str(world), kind=kind, world_seed=seed,
                     controller=c, duration_s=args.duration, speed=args.speed, seed=seed,
-                    camera=args.camera, goal=goal, start=start,
-                    params={"kind": kind, "seed": seed, "controller": c}).validate())
+                    camera=args.camera, goal=goal, start=start, label=label,
+                    controller_flags=args.controller_flags.split() if args.controller_flags else [],
+                    params={"kind": kind, "seed": seed, "controller": label}).validate())
     return specs
 
 
@@ -125,6 +127,10 @@ def load_results(out):
                     raise RuntimeError(f"{path}:{n}: not a JSON line ({e}); remove it to resume")
                 results[r["run_id"]] = r
     return results
+
+
+def label_of(r):
+    return r["spec"].get("label") or r["spec"]["controller"]
 
 
 def goal_of(r):
@@ -170,13 +176,14 @@ def summarize(results):
     groups = {}
     for r in results:
         s = r["spec"]
-        for key in ((s["kind"], s["controller"]), ("all", s["controller"])):
+        for key in ((s["kind"], label_of(r)), ("all", label_of(r))):
             groups.setdefault(key, []).append(r)
     rows = []
     for (kind, ctl), rs in sorted(groups.items(), key=lambda kv: (kv[0][0] == "all", kv[0])):
         ok = [r for r in rs if r["status"] == "ok"]
         m = [r["metrics"] for r in ok]
-        goals = [goal_of(r) for r in ok if r["metrics"]["has_goal"]] if ctl == "goal" else []
+        goals = [goal_of(r) for r in ok if r["metrics"]["has_goal"]] \
+            if ctl.startswith("goal") else []
         doors = sum(x["wide_doors"] for x in m)
         clear = [x["clear_mean_speed_mps"] for x in m if x["clear_mean_speed_mps"] >= 0]
         rows.append({
@@ -248,7 +255,7 @@ def plots(out, rows):
     pdir = out / "plots"
     pdir.mkdir(exist_ok=True)
     kinds = [k for k in KINDS if any(r["kind"] == k for r in rows)]
-    ctls = [c for c in ("published", "goal") if any(r["controller"] == c for r in rows)]
+    ctls = sorted({r["controller"] for r in rows})
     made = []
     for name, key, scale, ylabel in (("mean_speed", "mean_speed_mps", 1, "mean speed, m/s"),
                                       ("clear_speed", "clear_mean_speed_mps", 1, "clear-way speed, m/s"),
@@ -380,6 +387,10 @@ def main(argv):
     ap.add_argument("--resume", action="store_true", help="continue the sweep in --out")
     ap.add_argument("--fresh", action="store_true", help="remove what --out holds first")
     ap.add_argument("--report-only", action="store_true", help="rewrite the outputs from results.jsonl")
+    ap.add_argument("--controller-flags", default="",
+                    help="more fuzzy-controller flags for every run, e.g. '--wait-when-blocked 4'")
+    ap.add_argument("--tag", default="",
+                    help="a name for those flags: the runs and tables say CONTROLLER+TAG")
     ap.add_argument("--domains", default="195-214", help="DDS domains to use, A-B (default 195-214)")
     ap.add_argument("--check", action="store_true",
                     help="exit 1 unless every run is ok and its figures consistent (the CI preset)")

@@ -35,6 +35,7 @@ class AvoidSpec:
     goal: list = field(default_factory=list)   # [x, y], world frame
     start: list = field(default_factory=list)  # [x, y, theta_deg]
     controller_flags: list = field(default_factory=list)
+    label: str = ""  # the controller's name in the tables (default: controller)
     params: dict = field(default_factory=dict)
 
     def validate(self):

@@ -115,6 +115,45 @@ TEST(GoalMode, TheTurnHoldStartsTowardsTheGoal) {
   EXPECT_LT(turn(d), 0) << d.reason;
 }
 
+TEST(GoalMode, WaitsForABlockedFrontToClearBeforeTurning) {
+  ControllerConfig config;
+  config.goal = GoalConfig{5, 0};  // straight ahead
+  config.wait_when_blocked_s = 3;
+  ControllerCore core(goal_engine(), config);
+  const int64_t s = 1'000'000'000;
+  // The scans and poses of a step at `t`, fresh then.
+  auto blocked_at = [](int64_t t) {
+    SonarSnapshot b = scan({0.85, 0.85, 0.3, 0.3, 0.3, 0.3, 0.85, 0.85});
+    b.stamp_ns = t;
+    return b;
+  };
+  auto clear_at = [](int64_t t) {
+    SonarSnapshot c = clear_scan();
+    c.stamp_ns = t;
+    return c;
+  };
+  const SonarSnapshot blocked = blocked_at(kNow);
+  core.on_odometry({kNow, 0, 0, 0});
+  Decision d = core.step(blocked, std::nullopt, kNow);
+  EXPECT_EQ(d.left_mps, 0);
+  EXPECT_EQ(d.right_mps, 0);
+  EXPECT_NE(d.reason.find("waiting"), std::string::npos) << d.reason;
+  core.on_odometry({kNow + 2 * s, 0, 0, 0});
+  EXPECT_EQ(core.step(blocked_at(kNow + 2 * s), std::nullopt, kNow + 2 * s).left_mps, 0);
+  // Still blocked after 3 s: a wall, not a passer-by. The turn hold turns.
+  core.on_odometry({kNow + 3 * s, 0, 0, 0});
+  d = core.step(blocked_at(kNow + 3 * s), std::nullopt, kNow + 3 * s);
+  EXPECT_NE(turn(d), 0) << d.reason;
+  // Cleared, then blocked again: a new wait.
+  core.on_odometry({kNow + 4 * s, 0, 0, 0});
+  core.step(clear_at(kNow + 4 * s), std::nullopt, kNow + 4 * s);
+  core.on_odometry({kNow + 5 * s, 0, 0, 0});
+  EXPECT_EQ(core.step(blocked_at(kNow + 5 * s), std::nullopt, kNow + 5 * s).right_mps, 0);
+  // Off by default: no wait.
+  ControllerCore plain = goal_core(5, 0);
+  EXPECT_NE(turn(plain.step(blocked, std::nullopt, kNow)), 0);
+}
+
 TEST(GoalMode, RuleBaseAndGoalMustAgree) {
   ControllerConfig with_goal;
   with_goal.goal = GoalConfig{1, 1};
