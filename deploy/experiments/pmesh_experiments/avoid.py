@@ -94,24 +94,39 @@ def generate(tree, kind, seed, out_dir, movers=True):
     return path
 
 
+def kept_world(path):
+    """(kind, seed) of a world file the generator wrote (its `generated:` line)."""
+    import re
+    m = re.search(r"^generated: \{kind: (\w+), seed: (\d+)\}", Path(path).read_text(), re.M)
+    if not m:
+        raise ValueError(f"{path}: not a generated world (no 'generated: {{kind, seed}}' line)")
+    return m.group(1), int(m.group(2))
+
+
 def build_plan(args, tree, out):
     worlds_dir = out / "worlds"
     worlds_dir.mkdir(parents=True, exist_ok=True)
     controllers = ["published", "goal"] if args.controller == "both" else [args.controller]
-    specs = []
-    for kind, count in parse_worlds(args.worlds):
+    worlds = []
+    for f in args.world_file or []:
+        kind, seed = kept_world(f)
+        worlds.append((kind, seed, Path(f).resolve()))
+    for kind, count in parse_worlds(args.worlds) if args.worlds else []:
         for k in range(count):
             seed = args.seed_base + k
-            world = generate(tree, kind, seed, worlds_dir, movers=not args.no_movers)
-            start, goal = avoid_run.read_world_header(world)
-            for c in controllers:
-                label = f"{c}+{args.tag}" if args.tag else c
-                specs.append(avoid_run.AvoidSpec(
-                    run_id=f"{kind}-{seed}-{label}", world=str(world), kind=kind, world_seed=seed,
-                    controller=c, duration_s=args.duration, speed=args.speed, seed=seed,
-                    camera=args.camera, goal=goal, start=start, label=label,
-                    controller_flags=args.controller_flags.split() if args.controller_flags else [],
-                    params={"kind": kind, "seed": seed, "controller": label}).validate())
+            worlds.append((kind, seed, generate(tree, kind, seed, worlds_dir,
+                                                movers=not args.no_movers)))
+    specs = []
+    for kind, seed, world in worlds:
+        start, goal = avoid_run.read_world_header(world)
+        for c in controllers:
+            label = f"{c}+{args.tag}" if args.tag else c
+            specs.append(avoid_run.AvoidSpec(
+                run_id=f"{kind}-{seed}-{label}", world=str(world), kind=kind, world_seed=seed,
+                controller=c, duration_s=args.duration, speed=args.speed, seed=seed,
+                camera=args.camera, goal=goal, start=start, label=label,
+                controller_flags=args.controller_flags.split() if args.controller_flags else [],
+                params={"kind": kind, "seed": seed, "controller": label}).validate())
     return specs
 
 
@@ -387,6 +402,8 @@ def main(argv):
     ap.add_argument("--resume", action="store_true", help="continue the sweep in --out")
     ap.add_argument("--fresh", action="store_true", help="remove what --out holds first")
     ap.add_argument("--report-only", action="store_true", help="rewrite the outputs from results.jsonl")
+    ap.add_argument("--world-file", action="append",
+                    help="a kept generated world to run (repeatable), besides --worlds")
     ap.add_argument("--controller-flags", default="",
                     help="more fuzzy-controller flags for every run, e.g. '--wait-when-blocked 4'")
     ap.add_argument("--tag", default="",
@@ -403,9 +420,10 @@ def main(argv):
     if args.preset == "ci":
         args.check = True
     try:
-        if not args.worlds:
-            raise ValueError("--worlds KIND:COUNT[,...] or --preset NAME is needed")
-        parse_worlds(args.worlds)
+        if not args.worlds and not args.world_file:
+            raise ValueError("--worlds KIND:COUNT[,...], --world-file FILE or --preset NAME is needed")
+        if args.worlds:
+            parse_worlds(args.worlds)
         if not 1 <= args.duration <= 86400 or not 0.001 <= args.speed <= 1000:
             raise ValueError("--duration within [1, 86400] s and --speed within [0.001, 1000]")
         a, _, b = args.domains.partition("-")
