@@ -120,7 +120,7 @@ def build_plan(args, tree, out):
     for kind, seed, world in worlds:
         start, goal = avoid_run.read_world_header(world)
         for c in controllers:
-            label = f"{c}+{args.tag}" if args.tag else c
+            label = f"{c}.{args.tag}" if args.tag else c
             specs.append(avoid_run.AvoidSpec(
                 run_id=f"{kind}-{seed}-{label}", world=str(world), kind=kind, world_seed=seed,
                 controller=c, duration_s=args.duration, speed=args.speed, seed=seed,
@@ -407,7 +407,7 @@ def main(argv):
     ap.add_argument("--controller-flags", default="",
                     help="more fuzzy-controller flags for every run, e.g. '--wait-when-blocked 4'")
     ap.add_argument("--tag", default="",
-                    help="a name for those flags: the runs and tables say CONTROLLER+TAG")
+                    help="a name for those flags: the runs and tables say CONTROLLER.TAG")
     ap.add_argument("--domains", default="195-214", help="DDS domains to use, A-B (default 195-214)")
     ap.add_argument("--check", action="store_true",
                     help="exit 1 unless every run is ok and its figures consistent (the CI preset)")
