@@ -155,6 +155,13 @@ def goal_of(r):
     if m.get("goal_reached"):
         return True, m["time_to_goal_s"]
     t = r.get("sim_goal_time_s")
+    if t is None and "sim_goal_time_s" not in r and r.get("run_dir"):
+        # Results recorded before the runner kept the simulator's word: its log has it.
+        import re
+        log = Path(r["run_dir"]) / "pioneer-sim.log"
+        g = re.search(r"goal reached at ([0-9.]+) s", log.read_text(errors="replace")) \
+            if log.exists() else None
+        t = float(g.group(1)) if g else None
     return (True, t) if t is not None else (False, -1.0)
 
 
@@ -420,7 +427,7 @@ def main(argv):
     if args.preset == "ci":
         args.check = True
     try:
-        if not args.worlds and not args.world_file:
+        if not args.worlds and not args.world_file and not args.report_only:
             raise ValueError("--worlds KIND:COUNT[,...], --world-file FILE or --preset NAME is needed")
         if args.worlds:
             parse_worlds(args.worlds)
