@@ -35,7 +35,8 @@ Simulation::Simulation(const WorldSpec& spec, SimConfig config)
   // seed and commands give the same trajectory.
   dRandSetSeed(static_cast<unsigned long>(config.seed));
   truth_.on_pose(robot_.pose());
-  trajectory_.record(0, robot_.pose(), start_);
+  trajectory_.record(0, robot_.pose(), start_,
+                     {0, truth_.clearance(), 0, 0, front_distance_now(robot_.pose())});
 }
 
 void Simulation::step() {
@@ -50,7 +51,12 @@ void Simulation::step() {
   // Park a robot that stands still with nothing to do (see Pioneer3at::set_parked); wake it the
   // moment a wheel has a target again.
   const bool no_targets = targets_.left_mm_s == 0 && targets_.right_mm_s == 0;
-  if (!no_targets) {
+  // A moving obstacle pushing a parked robot must move it: its contact wakes the robot as a
+  // command does (a wall's does not: the robot would creep along it).
+  const bool pushed =
+      std::any_of(world_.body_contacts().begin(), world_.body_contacts().end(),
+                  [&](const BodyContact& c) { return world_.is_mover(c.obstacle); });
+  if (!no_targets || pushed) {
     at_rest_s_ = 0;
     robot_.set_parked(false);
   } else if (!robot_.parked()) {
@@ -61,7 +67,7 @@ void Simulation::step() {
     if (at_rest_s_ >= 0.2) robot_.set_parked(true);
   }
   robot_.set_wheel_targets(targets_.left_mm_s / 1000, targets_.right_mm_s / 1000, motors_enabled_);
-  world_.step(dt);
+  world_.step(dt, sim_seconds());
   ++steps_;
   const double now = sim_seconds();
 
@@ -76,12 +82,29 @@ void Simulation::step() {
   const Pose2D pose = robot_.pose();
   bumpers_.on_contacts(world_.body_contacts(), pose);
   if (steps_ % truth_every_steps_ == 0) {
+    truth_.set_mover_states(world_.mover_states());
     truth_.on_pose(pose);
-    trajectory_.record(now, pose,
-                       {odometry_world_.x_mm() / 1000, odometry_world_.y_mm() / 1000,
-                        odometry_world_.theta_rad()});
+    trajectory_.record(
+        now, pose,
+        {odometry_world_.x_mm() / 1000, odometry_world_.y_mm() / 1000, odometry_world_.theta_rad()},
+        {robot_.forward_speed(), truth_.clearance(),
+         truth_.collision_count() - truth_.moving_collision_count(),
+         truth_.moving_collision_count(), front_distance_now(pose)});
   }
   sonar_.update(world_, pose, now);
+}
+
+void Simulation::record_final_sample() {
+  const Pose2D pose = robot_.pose();
+  truth_.set_mover_states(world_.mover_states());
+  truth_.on_pose(pose);
+  trajectory_.record(
+      sim_seconds(), pose,
+      {odometry_world_.x_mm() / 1000, odometry_world_.y_mm() / 1000, odometry_world_.theta_rad()},
+      {robot_.forward_speed(), truth_.clearance(),
+       truth_.collision_count() - truth_.moving_collision_count(), truth_.moving_collision_count(),
+       front_distance_now(pose)},
+      true);
 }
 
 void Simulation::run_for(double seconds) {
@@ -89,6 +112,13 @@ void Simulation::run_for(double seconds) {
                                       std::chrono::duration<double>(seconds));
   while (sim_time() < until)
     step();
+}
+
+double Simulation::front_distance_now(const Pose2D& pose) const {
+  const StereoRigSpec& cam = spec().camera;
+  const auto d = true_front_distance(
+      spec(), pose, {cam.front_min_forward, cam.front_max_range, cam.front_half_width});
+  return d ? *d : -1;
 }
 
 TruthState Simulation::truth_state() const {

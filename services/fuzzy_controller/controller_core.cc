@@ -12,7 +12,21 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
       config_(std::move(config)),
       fusion_(config_.fusion),
       safety_(config_.safety),
-      watchdog_(config_.watchdog) {}
+      watchdog_(config_.watchdog) {
+  if (config_.goal && !engine_.seeks_goal())
+    throw RuleBaseError(engine_.origin() +
+                        ": a goal was given but the rule base has no 'goal_bearing' input (use a "
+                        "goal-seeking rule base, e.g. pioneer_goal.fll)");
+  if (!config_.goal && engine_.seeks_goal())
+    throw RuleBaseError(
+        engine_.origin() +
+        ": the rule base seeks a goal ('goal_bearing' input) but no goal was given");
+  if (config_.goal) goal_.emplace(*config_.goal);
+}
+
+void ControllerCore::on_odometry(const OdometrySnapshot& pose) {
+  if (goal_) goal_->on_odometry(pose);
+}
 
 Decision ControllerCore::stop(std::string reason) {
   Decision d;
@@ -47,9 +61,30 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
     return d;
   }
 
+  EngineInputs inputs{d.inputs.left_front.value_m, d.inputs.right_front.value_m,
+                      d.inputs.front.value_m};
+  goal_side_ = 0;
+  if (goal_) {
+    d.goal = goal_->view(now_ns);
+    if (!d.goal) {
+      d.mode = Mode::Stopped;
+      d.reason = "goal mode: no fresh odometry pose";
+      return d;
+    }
+    if (d.goal->reached) {
+      goal_->mark_reached();
+      char reason[80];
+      std::snprintf(reason, sizeof reason, "goal reached (%.2f m away)", d.goal->distance_m);
+      d.mode = Mode::Stopped;
+      d.reason = reason;
+      return d;
+    }
+    inputs.goal_bearing_rad = d.goal->bearing_rad;
+    goal_side_ = d.goal->bearing_rad >= 0 ? +1 : -1;
+  }
+
   const auto start = std::chrono::steady_clock::now();
-  EngineResult result = engine_.evaluate(
-      {d.inputs.left_front.value_m, d.inputs.right_front.value_m, d.inputs.front.value_m});
+  EngineResult result = engine_.evaluate(inputs);
   d.inference_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   d.fuzzy_left_mps = result.left_mps;
@@ -72,8 +107,34 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
   if (!d.inputs.note.empty()) d.reason += ": " + d.inputs.note;
   d.left_mps = d.fuzzy_left_mps;
   d.right_mps = d.fuzzy_right_mps;
+  if (wait_for_clear(d, now_ns)) return d;
   apply_turn_hold(d, sonar);
   return d;
+}
+
+bool ControllerCore::wait_for_clear(Decision& d, int64_t now_ns) {
+  if (!goal_ || !d.goal || config_.wait_when_blocked_s <= 0) return false;
+  const TurnHoldConfig& c = config_.turn_hold;
+  const double front = d.inputs.front.value_m;
+  if (front >= c.release_front_m) blocked_since_ns_ = -1;  // open again: the next blockage waits
+  const bool blocked = front < c.blocked_front_m;
+  if (!blocked || held_turn_ != 0) return false;
+  const bool goal_ahead = std::abs(d.goal->bearing_rad) <= config_.wait_goal_ahead_rad;
+  const double near_side = 0.5;  // the rule bases' "near" ends there
+  const bool sides_open =
+      d.inputs.left_front.value_m >= near_side && d.inputs.right_front.value_m >= near_side;
+  if (!goal_ahead || !sides_open) return false;
+  if (blocked_since_ns_ < 0) blocked_since_ns_ = now_ns;
+  const double waited = static_cast<double>(now_ns - blocked_since_ns_) * 1e-9;
+  if (waited >= config_.wait_when_blocked_s) return false;
+  d.left_mps = 0;
+  d.right_mps = 0;
+  char why[96];
+  std::snprintf(why, sizeof why,
+                "; front blocked, goal ahead: waiting %.1f of %.1f s for it to clear", waited,
+                config_.wait_when_blocked_s);
+  d.reason += why;
+  return true;
 }
 
 int ControllerCore::more_open_side(const SonarSnapshot& sonar) const {
@@ -117,7 +178,9 @@ void ControllerCore::apply_turn_hold(Decision& d, const SonarSnapshot& sonar) {
   } else if (held_turn_ == 0) {
     // Start of a blockage: away from the nearer side, else towards the more open forward
     // sonars, else the preferred way.
-    held_turn_ = sides_differ ? away_from_nearer : more_open_side(sonar);
+    held_turn_ = sides_differ                                     ? away_from_nearer
+                 : (goal_side_ != 0 && config_.turn_towards_goal) ? goal_side_
+                                                                  : more_open_side(sonar);
   }
   const char* way = held_turn_ > 0 ? "left" : "right";
   if (engine_turn == held_turn_) return;
