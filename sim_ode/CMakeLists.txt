@@ -28,6 +28,7 @@ add_library(pmesh_sim_core
   world.cc
   world_generator.cc
   world_loader.cc
+  world_footprint.cc
   world_validity.cc
   world_writer.cc)
 target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE pmesh_arcos pmesh_validation PRIVATE yaml-cpp::yaml-cpp ${OpenCV_LIBS})

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "sim_ode/geometry2d.h"
+#include "sim_ode/world_footprint.h"
 
 namespace pmesh::sim {
 namespace {
@@ -24,30 +25,14 @@ double point_rect(double px, double py, const OrientedRect& r) {
 }  // namespace
 
 FreeSpaceGrid::FreeSpaceGrid(const WorldSpec& spec, GridOptions options) : options_(options) {
-  double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x, min_y = min_x,
-         max_y = -min_x;
-  auto grow = [&](double x, double y) {
-    min_x = std::min(min_x, x);
-    max_x = std::max(max_x, x);
-    min_y = std::min(min_y, y);
-    max_y = std::max(max_y, y);
-  };
-  std::vector<OrientedRect> rects;
-  for (const BoxSpec& b : spec.boxes) {
-    rects.push_back({b.x, b.y, b.size_x / 2, b.size_y / 2, b.yaw});
-    for (const Vec2& c : rects.back().corners())
-      grow(c.x, c.y);
-  }
-  for (const CylinderSpec& c : spec.cylinders) {
-    grow(c.x - c.radius, c.y - c.radius);
-    grow(c.x + c.radius, c.y + c.radius);
-  }
-  grow(spec.start.x, spec.start.y);
-  if (spec.goal) grow(spec.goal->x, spec.goal->y);
-  min_x_ = min_x - 1;
-  min_y_ = min_y - 1;
-  nx_ = static_cast<int>(std::ceil((max_x + 1 - min_x_) / options_.cell_m));
-  ny_ = static_cast<int>(std::ceil((max_y + 1 - min_y_) / options_.cell_m));
+  WorldFootprint footprint = world_footprint(spec);
+  Bounds2D& bounds = footprint.bounds;
+  bounds.grow(spec.start.x, spec.start.y);
+  if (spec.goal) bounds.grow(spec.goal->x, spec.goal->y);
+  min_x_ = bounds.min_x - 1;
+  min_y_ = bounds.min_y - 1;
+  nx_ = static_cast<int>(std::ceil((bounds.max_x + 1 - min_x_) / options_.cell_m));
+  ny_ = static_cast<int>(std::ceil((bounds.max_y + 1 - min_y_) / options_.cell_m));
   free_.assign(static_cast<size_t>(nx_) * ny_, 1);
   const double r = options_.inflation_m;
   // Mark, per obstacle, only the cells of its inflated bounding box.
@@ -58,15 +43,11 @@ FreeSpaceGrid::FreeSpaceGrid(const WorldSpec& spec, GridOptions options) : optio
       for (int ix = ix0; ix <= ix1; ++ix)
         if (dist(centre_x(ix), centre_y(iy)) <= r) free_[index(ix, iy)] = 0;
   };
-  for (const OrientedRect& rect : rects) {
-    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
-    for (const Vec2& c : rect.corners()) {
-      x0 = std::min(x0, c.x);
-      y0 = std::min(y0, c.y);
-      x1 = std::max(x1, c.x);
-      y1 = std::max(y1, c.y);
-    }
-    mark(x0, y0, x1, y1, [&](double x, double y) { return point_rect(x, y, rect); });
+  for (const OrientedRect& rect : footprint.boxes) {
+    Bounds2D box;
+    box.grow(rect);
+    mark(box.min_x, box.min_y, box.max_x, box.max_y,
+         [&](double x, double y) { return point_rect(x, y, rect); });
   }
   for (const CylinderSpec& c : spec.cylinders) {
     mark(c.x - c.radius, c.y - c.radius, c.x + c.radius, c.y + c.radius,

@@ -9,6 +9,7 @@
 
 #include "sim_ode/geometry2d.h"
 #include "sim_ode/mover_path.h"
+#include "sim_ode/world_footprint.h"
 
 namespace pmesh::sim {
 namespace {
@@ -49,23 +50,10 @@ void write_trajectory_png(const std::string& path, const WorldSpec& world,
                           const std::vector<TrajectorySample>& samples,
                           const std::vector<CollisionEvent>& collisions,
                           const PlotOptions& options) {
-  double min_x = std::numeric_limits<double>::max(), min_y = min_x, max_x = -min_x, max_y = -min_x;
-  auto grow = [&](double x, double y) {
-    min_x = std::min(min_x, x);
-    max_x = std::max(max_x, x);
-    min_y = std::min(min_y, y);
-    max_y = std::max(max_y, y);
-  };
-  std::vector<OrientedRect> rects;
-  for (const BoxSpec& b : world.boxes) {
-    rects.push_back({b.x, b.y, b.size_x / 2, b.size_y / 2, b.yaw});
-    for (const Vec2& c : rects.back().corners())
-      grow(c.x, c.y);
-  }
-  for (const CylinderSpec& c : world.cylinders) {
-    grow(c.x - c.radius, c.y - c.radius);
-    grow(c.x + c.radius, c.y + c.radius);
-  }
+  const WorldFootprint footprint = world_footprint(world);
+  const std::vector<OrientedRect>& rects = footprint.boxes;
+  Bounds2D bounds = footprint.bounds;
+  auto grow = [&](double x, double y) { bounds.grow(x, y); };
   for (const auto& s : samples) {
     grow(s.truth.x, s.truth.y);
     grow(s.odometry.x, s.odometry.y);
@@ -75,6 +63,7 @@ void write_trajectory_png(const std::string& path, const WorldSpec& world,
   for (const MoverSpec& m : world.movers)
     for (const Point2D& p : m.path)
       grow(p.x, p.y);
+  double min_x = bounds.min_x, min_y = bounds.min_y, max_x = bounds.max_x, max_y = bounds.max_y;
   min_x -= options.margin_m;
   min_y -= options.margin_m;
   max_x += options.margin_m;

@@ -16,6 +16,8 @@ import time
 from dataclasses import dataclass, field, asdict
 from pathlib import Path
 
+from .mesh_run import launcher
+
 MESH_PROCESSES = ("pioneer-sim", "sip-bridge", "stereo-depth", "fuzzy-controller")
 PORT_BASE = 19000  # the ARCOS port of a run on domain d is PORT_BASE + d (the next free if busy)
 CONTROLLERS = ("published", "goal")
@@ -115,20 +117,6 @@ def _log_tail(path, lines=6):
     except OSError:
         return "(no log)"
     return " | ".join(t.strip() for t in text[-lines:])
-
-
-def launcher(tree, run_dir, *args, timeout=120):
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("PMESH_CDDS_CONFIG", "PMESH_RUN_DIR", "PMESH_DOMAIN", "PMESH_SECURITY_DIR")}
-    env["PMESH_BIN_DIR"] = str(tree.bin_dir)
-    env.setdefault("PMESH_PROBE_WAIT", "1.0")
-    cmd = [str(tree.launcher), "--run-dir", str(run_dir), *args]
-    try:
-        p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                           text=True, timeout=timeout)
-        return p.returncode, p.stdout
-    except subprocess.TimeoutExpired as e:
-        return 124, str(e.stdout or "") + f"\n(timed out after {timeout} s)"
 
 
 def metrics_of(tree, world, trajectory):

@@ -217,7 +217,9 @@ def _append(path, text):
         f.write(text)
 
 
-def _launcher(tree, run_dir, *args, timeout=120):
+def launcher(tree, run_dir, *args, timeout=120):
+    """Runs `pioneer-mesh --run-dir RUN_DIR ARGS...` of `tree` with a clean mesh environment (no
+    inherited domain, run folder, Cyclone or security setting); returns (exit code, output)."""
     env = {k: v for k, v in os.environ.items()
            if k not in ("PMESH_CDDS_CONFIG", "PMESH_RUN_DIR", "PMESH_DOMAIN", "PMESH_SECURITY_DIR")}
     env["PMESH_BIN_DIR"] = str(tree.bin_dir)
@@ -228,7 +230,7 @@ def _launcher(tree, run_dir, *args, timeout=120):
                            text=True, timeout=timeout)
         return p.returncode, p.stdout
     except subprocess.TimeoutExpired as e:
-        return 124, (e.stdout or "") + f"\n(timed out after {timeout} s)"
+        return 124, str(e.stdout or "") + f"\n(timed out after {timeout} s)"
 
 
 def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print):
@@ -256,7 +258,7 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
             port = PORT_BASE + d
             (run_dir / "run.profile").write_text(make_profile(spec, tree, run_dir, port))
             with _signals_deferred():  # an interrupted `up` would leave half a mesh running
-                rc, out = _launcher(tree, run_dir, "up", str(run_dir / "run.profile"), "--domain", str(d))
+                rc, out = launcher(tree, run_dir, "up", str(run_dir / "run.profile"), "--domain", str(d))
                 _append(run_dir / "launcher.log", f"$ up --domain {d}\n{out}\n")
                 if rc == 0:
                     result["domain"], up_ok = d, True
@@ -315,7 +317,7 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
     finally:
         with _signals_deferred():
             if up_ok:
-                rc, out = _launcher(tree, run_dir, "down", timeout=90)
+                rc, out = launcher(tree, run_dir, "down", timeout=90)
                 _append(run_dir / "launcher.log", f"$ down\n{out}\n")
             result["wall_s"] = round(time.monotonic() - started, 1)
             summary = [l for l in _log_tail(run_dir / "pioneer-sim.log", 40).split(" | ")
