@@ -16,7 +16,7 @@ import time
 from dataclasses import dataclass, field, asdict
 from pathlib import Path
 
-from .mesh_run import launcher
+from .mesh_run import alive, bring_down, bring_up, log_tail
 
 MESH_PROCESSES = ("pioneer-sim", "sip-bridge", "stereo-depth", "fuzzy-controller")
 PORT_BASE = 19000  # the ARCOS port of a run on domain d is PORT_BASE + d (the next free if busy)
@@ -102,23 +102,6 @@ def wall_budget_s(spec):
     return spec.duration_s / spec.speed * 2 + 90
 
 
-def _alive(pid_file):
-    try:
-        pid = int(pid_file.read_text().split()[0])
-        state = Path(f"/proc/{pid}/status").read_text().split("State:")[1].split("\n")[0]
-    except (OSError, ValueError, IndexError):
-        return False
-    return "zombie" not in state.lower()
-
-
-def _log_tail(path, lines=6):
-    try:
-        text = path.read_text(errors="replace").splitlines()
-    except OSError:
-        return "(no log)"
-    return " | ".join(t.strip() for t in text[-lines:])
-
-
 def metrics_of(tree, world, trajectory):
     p = subprocess.run([str(tree.bin_dir / "avoid-metrics"), "--world", str(world),
                         "--trajectory", str(trajectory)], stdout=subprocess.PIPE,
@@ -144,30 +127,21 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
     (run_dir / "spec.json").write_text(json.dumps(spec.to_dict(), indent=1) + "\n")
     up_ok = False
     try:
-        for d in [domain] + [x for x in domains if x != domain]:
-            (run_dir / "run.profile").write_text(make_profile(spec, run_dir, PORT_BASE + d))
-            rc, out = launcher(tree, run_dir, "up", str(run_dir / "run.profile"), "--domain", str(d))
-            with (run_dir / "launcher.log").open("a") as f:
-                f.write(f"$ up --domain {d}\n{out}\n")
-            if rc == 0:
-                result["domain"], up_ok = d, True
-                break
-            if "already run" in out:
-                log(f"  domain {d} is in use by another mesh; trying the next")
-                continue
-            last = [x for x in out.splitlines() if x.strip()][-6:]
-            result["cause"] = "the mesh did not come up: " + " | ".join(last)
+        d, cause = bring_up(
+            tree, run_dir, [domain] + [x for x in domains if x != domain],
+            lambda d: (run_dir / "run.profile").write_text(make_profile(spec, run_dir, PORT_BASE + d)),
+            log)
+        if d is None:
+            result["cause"] = cause
             return result
-        if not up_ok:
-            result["cause"] = "every domain tried is in use"
-            return result
+        result["domain"], up_ok = d, True
         deadline = started + wall_budget_s(spec)
-        while _alive(run_dir / "pioneer-sim.pid"):
+        while alive(run_dir / "pioneer-sim.pid"):
             dead = [p for p in MESH_PROCESSES if p != "pioneer-sim"
-                    and (run_dir / f"{p}.args").exists() and not _alive(run_dir / f"{p}.pid")]
+                    and (run_dir / f"{p}.args").exists() and not alive(run_dir / f"{p}.pid")]
             if dead:
                 result["cause"] = f"{dead[0]} exited during the run: " + \
-                    _log_tail(run_dir / f"{dead[0]}.log")
+                    log_tail(run_dir / f"{dead[0]}.log")
                 return result
             if time.monotonic() > deadline:
                 result["cause"] = f"not done within the wall budget of {wall_budget_s(spec):.0f} s"
@@ -175,9 +149,7 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
             time.sleep(0.5)
     finally:
         if up_ok:
-            rc, out = launcher(tree, run_dir, "down", timeout=90)
-            with (run_dir / "launcher.log").open("a") as f:
-                f.write(f"$ down\n{out}\n")
+            bring_down(tree, run_dir)
         result["wall_s"] = round(time.monotonic() - started, 1)
         log_text = (run_dir / "pioneer-sim.log").read_text(errors="replace") \
             if (run_dir / "pioneer-sim.log").exists() else ""
@@ -192,7 +164,7 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
         (run_dir / "result.json").write_text(json.dumps(result, indent=1) + "\n")
     trajectory = run_dir / "trajectory.csv"
     if not trajectory.exists():
-        result["cause"] = "the simulator wrote no trajectory: " + _log_tail(run_dir / "pioneer-sim.log")
+        result["cause"] = "the simulator wrote no trajectory: " + log_tail(run_dir / "pioneer-sim.log")
     else:
         try:
             result["metrics"] = metrics_of(tree, spec.world, trajectory)

@@ -168,7 +168,7 @@ def wall_budget_s(spec):
     return (spec.warmup_s + spec.duration_s) / spec.speed * 2 + 90
 
 
-def _alive(pid_file):
+def alive(pid_file):
     try:
         pid = int(pid_file.read_text().split()[0])
     except (OSError, ValueError, IndexError):
@@ -183,7 +183,7 @@ def _proc_state(pid):
         return "zombie"
 
 
-def _log_tail(path, lines=8):
+def log_tail(path, lines=8):
     try:
         text = path.read_text(errors="replace").splitlines()
     except OSError:
@@ -233,6 +233,42 @@ def launcher(tree, run_dir, *args, timeout=120):
         return 124, str(e.stdout or "") + f"\n(timed out after {timeout} s)"
 
 
+def bring_up(tree, run_dir, candidates, write_profile, log=print):
+    """`pioneer-mesh up` of run_dir's run.profile on the first of the DDS domains `candidates`
+    where no other mesh of this robot runs; write_profile(domain) writes run.profile for that
+    domain first. Never interrupted half-way (SIGINT/SIGTERM deferred). Returns (domain, None),
+    or (None, the cause) when the mesh did not come up."""
+    for d in candidates:
+        write_profile(d)
+        rc = None
+        try:
+            with _signals_deferred():  # an interrupted `up` would leave half a mesh running
+                rc, out = launcher(tree, run_dir, "up", str(run_dir / "run.profile"), "--domain",
+                                   str(d))
+                _append(run_dir / "launcher.log", f"$ up --domain {d}\n{out}\n")
+        except KeyboardInterrupt:
+            # Stopped while coming up: a mesh that came up is taken down before giving way.
+            if rc == 0:
+                bring_down(tree, run_dir)
+            raise
+        if rc == 0:
+            return d, None
+        if "already run" in out:
+            log(f"  domain {d} is in use by another mesh; trying the next")
+            continue
+        last = [l for l in out.splitlines() if l.strip()][-6:]
+        return None, "the mesh did not come up: " + " | ".join(last)
+    return None, f"every domain tried is in use: {candidates}"
+
+
+def bring_down(tree, run_dir):
+    """`pioneer-mesh down` of run_dir (the robot first), logged; never interrupted half-way."""
+    with _signals_deferred():
+        rc, out = launcher(tree, run_dir, "down", timeout=90)
+        _append(run_dir / "launcher.log", f"$ down\n{out}\n")
+    return rc
+
+
 def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print):
     """Runs `spec` in `run_dir` (made afresh) on `domain` (or the next of `domains` when another
     mesh of this robot runs there). Returns the result: a dict with status 'ok' or 'failed',
@@ -254,38 +290,27 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
     candidates = [domain] + [d for d in domains if d != domain]
     up_ok = False
     try:
-        for d in candidates:
-            port = PORT_BASE + d
-            (run_dir / "run.profile").write_text(make_profile(spec, tree, run_dir, port))
-            with _signals_deferred():  # an interrupted `up` would leave half a mesh running
-                rc, out = launcher(tree, run_dir, "up", str(run_dir / "run.profile"), "--domain", str(d))
-                _append(run_dir / "launcher.log", f"$ up --domain {d}\n{out}\n")
-                if rc == 0:
-                    result["domain"], up_ok = d, True
-            if rc == 0:
-                m = re.search(r"--port (\d+)", (run_dir / "pioneer-sim.args").read_text()
-                              if (run_dir / "pioneer-sim.args").exists() else "")
-                result["port"] = int(m.group(1)) if m else port
-                break
-            if "already run" in out:
-                log(f"  domain {d} is in use by another mesh; trying the next")
-                continue
-            last = [l for l in out.splitlines() if l.strip()][-6:]
-            result["cause"] = "the mesh did not come up: " + " | ".join(last)
+        d, cause = bring_up(
+            tree, run_dir, candidates,
+            lambda d: (run_dir / "run.profile").write_text(
+                make_profile(spec, tree, run_dir, PORT_BASE + d)), log)
+        if d is None:
+            result["cause"] = cause
             return result
-        if not up_ok:
-            result["cause"] = f"every domain tried is in use: {candidates}"
-            return result
+        result["domain"], up_ok = d, True
+        args = run_dir / "pioneer-sim.args"
+        m = re.search(r"--port (\d+)", args.read_text() if args.exists() else "")
+        result["port"] = int(m.group(1)) if m else PORT_BASE + d
         deadline = started + wall_budget_s(spec)
         last_progress = None
         while True:
-            if not _alive(run_dir / f"{PROBE}.pid"):
+            if not alive(run_dir / f"{PROBE}.pid"):
                 break
             dead = [p for p in MESH_PROCESSES
-                    if (run_dir / f"{p}.args").exists() and not _alive(run_dir / f"{p}.pid")]
+                    if (run_dir / f"{p}.args").exists() and not alive(run_dir / f"{p}.pid")]
             if dead:
                 name = dead[0]
-                result["cause"] = f"{name} exited during the run: {_log_tail(run_dir / f'{name}.log')}"
+                result["cause"] = f"{name} exited during the run: {log_tail(run_dir / f'{name}.log')}"
                 return result
             if time.monotonic() > deadline:
                 result["cause"] = f"no result within the wall budget of {wall_budget_s(spec):.0f} s"
@@ -302,7 +327,7 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
             time.sleep(0.5)
         metrics_file = run_dir / "metrics.json"
         if not metrics_file.exists():
-            result["cause"] = f"pmesh-probe wrote no metrics: {_log_tail(run_dir / f'{PROBE}.log')}"
+            result["cause"] = f"pmesh-probe wrote no metrics: {log_tail(run_dir / f'{PROBE}.log')}"
             return result
         metrics = json.loads(metrics_file.read_text())
         result["metrics"] = metrics
@@ -317,10 +342,9 @@ def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print
     finally:
         with _signals_deferred():
             if up_ok:
-                rc, out = launcher(tree, run_dir, "down", timeout=90)
-                _append(run_dir / "launcher.log", f"$ down\n{out}\n")
+                bring_down(tree, run_dir)
             result["wall_s"] = round(time.monotonic() - started, 1)
-            summary = [l for l in _log_tail(run_dir / "pioneer-sim.log", 40).split(" | ")
+            summary = [l for l in log_tail(run_dir / "pioneer-sim.log", 40).split(" | ")
                        if "summary" in l.lower()]
             result["sim_summary"] = summary[-1] if summary else ""
             (run_dir / "result.json").write_text(json.dumps(result, indent=1) + "\n")
