@@ -19,6 +19,7 @@
 #include "StereoObstacle.h"
 #include "idl/runtime/reader.h"
 #include "services/stereo_depth/synthetic_scene.h"
+#include "tests/integration/stereo_depth/stereo_depth_argv.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_environment.h"
 
@@ -35,19 +36,7 @@ stereo::SyntheticPair box_pair() {
   return stereo::render_scene(scene);
 }
 
-std::vector<std::string> depth_args(const std::string& robot, const std::string& calibration) {
-  return {pmesh::testing::program("stereo-depth"),
-          "--domain",
-          std::to_string(pmesh::testing::test_domain()),
-          "--robot",
-          robot,
-          "--calibration",
-          calibration,
-          "--camera-height",
-          "0.4",
-          "--camera-forward",
-          "0.1"};
-}
+using pmesh::testing::stereo_depth_argv;
 
 std::vector<std::string> camera_args(const std::string& robot, std::vector<std::string> more) {
   std::vector<std::string> a = {pmesh::testing::program("stereo-camera"),
@@ -90,7 +79,7 @@ TEST(StereoCamera, ImageSequenceThroughTheMeshGivesTheObstacle) {
   pair.calibration.save(dir + "/calibration.yml");
   Participant participant(pmesh::testing::test_participant_config(robot));
   Reader<pmesh_StereoObstacle> reader(participant, {.qos = std::nullopt, .robot = robot});
-  ChildProcess depth(depth_args(robot, dir + "/calibration.yml"));
+  ChildProcess depth(stereo_depth_argv(robot, dir + "/calibration.yml"));
   ChildProcess camera(
       camera_args(robot, {"--left", dir + "/left_%03d.png", "--right", dir + "/right_%03d.png",
                           "--encoding", "jpeg", "--quality", "95", "--gray"}));
@@ -118,7 +107,7 @@ TEST(StereoCamera, SideBySideVideoFileThroughTheMeshGivesTheObstacle) {
   }
   Participant participant(pmesh::testing::test_participant_config(robot));
   Reader<pmesh_StereoObstacle> reader(participant, {.qos = std::nullopt, .robot = robot});
-  ChildProcess depth(depth_args(robot, dir + "/calibration.yml"));
+  ChildProcess depth(stereo_depth_argv(robot, dir + "/calibration.yml"));
   ChildProcess camera(camera_args(robot, {"--left", video, "--side-by-side", "--encoding", "png"}));
   const auto d = obstacle_distance(reader);
   ASSERT_TRUE(d.has_value()) << camera.stderr_text() << depth.stderr_text();

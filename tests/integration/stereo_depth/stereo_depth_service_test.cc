@@ -14,6 +14,7 @@
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
 #include "services/stereo_depth/synthetic_scene.h"
+#include "tests/integration/stereo_depth/stereo_depth_argv.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_environment.h"
 
@@ -43,19 +44,7 @@ Scene write_scene(const std::string& tag) {
   return s;
 }
 
-std::vector<std::string> service_args(const std::string& robot, const std::string& calibration) {
-  return {pmesh::testing::program("stereo-depth"),
-          "--domain",
-          std::to_string(pmesh::testing::test_domain()),
-          "--robot",
-          robot,
-          "--calibration",
-          calibration,
-          "--camera-height",
-          "0.4",
-          "--camera-forward",
-          "0.1"};
-}
+using pmesh::testing::stereo_depth_argv;
 
 struct Published {
   uint64_t frame_seq = 0;
@@ -110,7 +99,7 @@ FrameBuffers frame_from_files(const Scene& s) {
 TEST(StereoDepthService, AnswersStereoFramesWithTheMatchingObstacle) {
   const std::string robot = "stereo-ok";
   const Scene scene = write_scene("stereo-ok");
-  ChildProcess service(service_args(robot, scene.calibration));
+  ChildProcess service(stereo_depth_argv(robot, scene.calibration));
   Participant participant(pmesh::testing::test_participant_config(robot));
   Writer<pmesh_StereoFrame> writer(participant);
   Reader<pmesh_StereoObstacle> reader(participant, {.qos = std::nullopt, .robot = robot});
@@ -131,7 +120,7 @@ TEST(StereoDepthService, AnswersStereoFramesWithTheMatchingObstacle) {
 TEST(StereoDepthService, SkipsBadFramesAndKeepsRunning) {
   const std::string robot = "stereo-bad";
   const Scene scene = write_scene("stereo-bad");
-  ChildProcess service(service_args(robot, scene.calibration));
+  ChildProcess service(stereo_depth_argv(robot, scene.calibration));
   Participant participant(pmesh::testing::test_participant_config(robot));
   Writer<pmesh_StereoFrame> writer(participant);
   Reader<pmesh_StereoObstacle> reader(participant, {.qos = std::nullopt, .robot = robot});
@@ -159,7 +148,7 @@ TEST(StereoDepthService, SkipsBadFramesAndKeepsRunning) {
 TEST(StereoDepthService, ProcessesImageFilesToo) {
   const std::string robot = "stereo-files";
   const Scene scene = write_scene("stereo-files");
-  std::vector<std::string> args = service_args(robot, scene.calibration);
+  std::vector<std::string> args = stereo_depth_argv(robot, scene.calibration);
   for (const char* a : {"--left", "", "--right", "", "--debug-dir", ""})
     args.emplace_back(a);
   args[args.size() - 5] = scene.left;
@@ -175,7 +164,7 @@ TEST(StereoDepthService, ProcessesImageFilesToo) {
 
 TEST(StereoDepthService, MissingCalibrationIsAClearError) {
   const auto r = pmesh::testing::run_program(
-      service_args("stereo-nocal", "/nonexistent/calibration.yml"), 60s);
+      stereo_depth_argv("stereo-nocal", "/nonexistent/calibration.yml"), 60s);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE((r.out + r.err).find("/nonexistent/calibration.yml"), std::string::npos) << r.err;
 }
