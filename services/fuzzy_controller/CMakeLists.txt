@@ -1,6 +1,6 @@
 # fuzzy-controller: the fuzzy obstacle-avoidance controller (issue 5).
 #   pmesh_fuzzy_core     the DDS-free core: FuzzyEngine, InputFusion, SafetyPolicy, ScanWatchdog,
-#                        ControllerCore
+#                        GoalTracker, BoundaryFollower, ControllerCore
 #   pmesh_fuzzy_service  the thin DDS adapter around the core
 #   fuzzy-controller     the program (the service, or --eval without DDS)
 add_library(pmesh_fuzzy_core STATIC
@@ -9,6 +9,7 @@ add_library(pmesh_fuzzy_core STATIC
   safety_policy.cc
   controller_core.cc
   goal_tracker.cc
+  boundary_follower.cc
   scan_watchdog.cc
   evaluation_report.cc
   internal/fll_checks.cc

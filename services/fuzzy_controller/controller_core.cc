@@ -22,6 +22,7 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
         engine_.origin() +
         ": the rule base seeks a goal ('goal_bearing' input) but no goal was given");
   if (config_.goal) goal_.emplace(*config_.goal);
+  if (config_.goal && config_.boundary) boundary_.emplace(*config_.boundary);
 }
 
 void ControllerCore::on_odometry(const OdometrySnapshot& pose) {
@@ -80,7 +81,17 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
       return d;
     }
     inputs.goal_bearing_rad = d.goal->bearing_rad;
-    goal_side_ = d.goal->bearing_rad >= 0 ? +1 : -1;
+    if (boundary_) {
+      // Round a dead end the rule base steers by the follower's virtual bearing instead.
+      const BoundaryStep b =
+          boundary_->step(d.goal->bearing_rad, d.goal->distance_m, d.inputs.front.value_m, sonar,
+                          config_.fusion.max_reading_age_s, now_ns);
+      inputs.goal_bearing_rad = b.bearing_rad;
+      d.boundary_side = b.wall_side;
+      d.goal_event = b.event;
+    }
+    goal_side_ = inputs.goal_bearing_rad >= 0 ? +1 : -1;
+    d.goal_bearing_input_rad = inputs.goal_bearing_rad;
   }
 
   const auto start = std::chrono::steady_clock::now();
@@ -105,6 +116,12 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
   d.mode = stereo_front ? Mode::Normal : Mode::Degraded;
   d.reason = stereo_front ? "front from stereo" : "front from forward sonars";
   if (!d.inputs.note.empty()) d.reason += ": " + d.inputs.note;
+  if (d.boundary_side != 0) {
+    char follow[96];
+    std::snprintf(follow, sizeof follow, "; following the boundary on the %s (bearing %+.2f)",
+                  d.boundary_side > 0 ? "left" : "right", d.goal_bearing_input_rad);
+    d.reason += follow;
+  }
   d.left_mps = d.fuzzy_left_mps;
   d.right_mps = d.fuzzy_right_mps;
   if (wait_for_clear(d, now_ns)) return d;

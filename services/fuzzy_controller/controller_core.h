@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "services/fuzzy_controller/boundary_follower.h"
 #include "services/fuzzy_controller/fuzzy_engine.h"
 #include "services/fuzzy_controller/goal_tracker.h"
 #include "services/fuzzy_controller/input_fusion.h"
@@ -62,11 +63,18 @@ struct ControllerConfig {
   // crossing the robot's path goes on; a wall does not, and the turn hold then turns as usual).
   double wait_when_blocked_s = 0;
   double wait_goal_ahead_rad = 0.6;
+  // Goal mode only, off unless given: boundary following out of dead ends (BoundaryFollower).
+  // Off by default because the avoidance benchmark found it no better than the rule base alone
+  // (services/fuzzy_controller/README.md gives the figures).
+  std::optional<BoundaryFollowConfig> boundary;
 };
 
 struct Decision {
   uint64_t sonar_seq = 0;
   std::optional<GoalView> goal;  // goal-seeking mode: where the goal was at this step
+  int boundary_side = 0;         // goal mode, following a boundary: +1 wall on the left, -1 right
+  double goal_bearing_input_rad = 0;  // goal mode: the rule base's goal_bearing input
+  std::string goal_event;  // goal mode: a boundary-following transition at this step, or ""
   uint64_t stereo_seq = 0;
   FusedInputs inputs;
   double fuzzy_left_mps = 0;  // the engine's output (0 when it did not run)
@@ -118,6 +126,7 @@ class ControllerCore {
   SafetyPolicy safety_;
   ScanWatchdog watchdog_;
   std::optional<GoalTracker> goal_;
+  std::optional<BoundaryFollower> boundary_;  // goal mode with config_.boundary
   int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
   bool wait_for_clear(Decision& d, int64_t now_ns);
 

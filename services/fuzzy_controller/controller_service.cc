@@ -138,6 +138,7 @@ FuzzyControllerService::FuzzyControllerService(ServiceContext& context, ServiceC
       core_(std::move(engine), with_scan_timeout(config_.controller, config_.scan_timeout_s)) {}
 
 void FuzzyControllerService::report(const Decision& d) {
+  if (!d.goal_event.empty()) spdlog::info("goal mode: {}", d.goal_event);
   // Log mode changes only, not every step.
   if (d.mode != last_mode_ || (d.mode == Mode::Stopped && d.reason != last_reason_)) {
     spdlog::info("mode {}: {}", to_string(d.mode), d.reason);

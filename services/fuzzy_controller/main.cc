@@ -137,10 +137,34 @@ int main(int argc, char** argv) {
                  "still up to this long for the way to clear before turning, s (0: never)")
       ->check(checked(Range::closed(0, 60, "s")))
       ->capture_default_str();
+  pmesh::fuzzy::BoundaryFollowConfig boundary;
+  bool boundary_follow = false;
+  app.add_flag("--boundary-follow", boundary_follow,
+               "goal mode: follow obstacle boundaries out of dead ends (Bug-style; off by default, "
+               "see the README for what it does and does not gain)");
+  bool stall_only = false;
+  app.add_flag("--boundary-stall-only", stall_only,
+               "goal mode: follow a boundary only after a stall, not where the way ahead is "
+               "blocked");
+  app.add_option("--boundary-stall", boundary.stall_s,
+                 "goal mode: follow a boundary after this long without 0.3 m of progress "
+                 "towards the goal, s (0: only when the way ahead is blocked)")
+      ->check(checked(Range::closed(0, 600, "s")))
+      ->capture_default_str();
+  app.add_option("--boundary-wall-distance", boundary.wall_distance_m,
+                 "goal mode: keep a followed boundary this far at the side, m")
+      ->check(checked(Range::closed(0.3, 2, "m")))
+      ->capture_default_str();
+  app.add_option("--boundary-max-follow", boundary.max_follow_s,
+                 "goal mode: give a boundary up after following it this long, s")
+      ->check(checked(Range::closed(5, 3600, "s")))
+      ->capture_default_str();
   app.add_option("--goal-radius", goal_radius, "the goal is reached within this distance, m")
       ->check(checked(Range::closed(0.05, 10, "m")))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  boundary.on_hit = !stall_only;
+  if (boundary_follow) config.controller.boundary = boundary;
   if (!goal.empty()) {
     pmesh::fuzzy::GoalConfig g;
     g.x_m = goal[0];

@@ -60,7 +60,7 @@ class AvoidPlan(unittest.TestCase):
                                    goal=[11.3, 0], start=[0.7, 0, 0]).validate()
         text = avoid_run.make_profile(spec, "/run", 19195)
         self.assertIn("--end-at-goal 0.3", text)
-        self.assertIn("--goal 11.3,0 --goal-origin 0.7,0,0 --goal-radius 0.3", text)
+        self.assertIn("--goal 11.3,0 --goal-origin 0.7,0,0 --goal-radius 0.15", text)
 
     def test_goal_controller_needs_a_goal(self):
         with self.assertRaises(ValueError):
