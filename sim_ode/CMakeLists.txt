@@ -30,6 +30,7 @@ add_library(pmesh_sim_core
   world_loader.cc
   world_footprint.cc
   world_validity.cc
+  route_width.cc
   world_writer.cc)
 target_link_libraries(pmesh_sim_core PUBLIC PkgConfig::ODE pmesh_arcos pmesh_validation PRIVATE yaml-cpp::yaml-cpp ${OpenCV_LIBS})
 pmesh_export_headers(pmesh_sim_core HEADERS robot_port.h stereo_rig_spec.h world_spec.h CORE)

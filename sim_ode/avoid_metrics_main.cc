@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "idl/validation/cli_checks.h"
+#include "sim_ode/route_width.h"
 #include "sim_ode/run_metrics.h"
 #include "sim_ode/trajectory_csv.h"
 #include "sim_ode/world_loader.h"
@@ -20,8 +21,12 @@ int main(int argc, char** argv) {
       "stuck time, area visited, doors passed, goal) from its world file and trajectory CSV, as "
       "one line of JSON"};
   app.add_option("--world", world, "the run's world file")->required();
-  app.add_option("--trajectory", trajectory, "the trajectory CSV (pioneer-sim --trajectory-csv)")
-      ->required();
+  bool route_width = false;
+  app.add_option("--trajectory", trajectory,
+                 "the trajectory CSV (pioneer-sim --trajectory-csv); needed unless --route-width");
+  app.add_flag("--route-width", route_width,
+               "print the world's widest start-to-goal route instead (its narrowest place and "
+               "length, static obstacles only) as JSON; no trajectory");
   app.add_option("--goal-radius", options.goal_radius_m, "the goal is reached within this, m")
       ->check(checked(Range::closed(0.01, 10, "m")))
       ->capture_default_str();
@@ -44,6 +49,14 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     const pmesh::sim::WorldSpec spec = pmesh::sim::load_world_file(world);
+    if (route_width) {
+      const auto r = pmesh::sim::widest_route(spec);
+      if (!r) throw std::runtime_error(world + ": no goal, or no route from the start to it");
+      std::printf("{\"route_width_m\": %.3f, \"route_length_m\": %.2f}\n", r->width_m,
+                  r->length_m);
+      return 0;
+    }
+    if (trajectory.empty()) throw std::runtime_error("--trajectory FILE is needed");
     const auto samples = pmesh::sim::read_trajectory_csv(trajectory);
     if (samples.empty()) throw std::runtime_error(trajectory + ": no samples");
     std::printf(

@@ -61,6 +61,7 @@ COLUMNS = [
     ("goal_reached", "", lambda r: int(goal_of(r)[0])),
     ("time_to_goal", "s", lambda r: goal_of(r)[1]),
     ("final_goal_distance", "m", lambda r: r["metrics"]["final_goal_distance_m"]),
+    ("route_width", "m", lambda r: r.get("route_width_m")),
     ("real_time_factor", "", lambda r: r.get("real_time_factor")),
     ("wall", "s", lambda r: r.get("wall_s")),
 ]
@@ -186,6 +187,52 @@ def run_plan(specs, out, tree, resume, domains, log=print):
                            domain_count=len(domains), describe=describe, log=log,
                            run=avoid_run.run_one)
     return list(done.values())
+
+
+ROUTE_WIDTH_BINS = (0.0, 0.7, 0.9, 1.2)  # metres: the lower edges of the bins of the goal table
+
+
+def add_route_widths(tree, results):
+    """Each goal world's widest start-to-goal route (avoid-metrics --route-width, once a world),
+    kept in the result as route_width_m: how roomy the way was decides much of a goal's fate."""
+    widths = {}
+    for r in results:
+        world = r["spec"]["world"]
+        if not r["spec"].get("goal") or "route_width_m" in r:
+            continue
+        if world not in widths:
+            widths[world] = None
+            if Path(world).exists():
+                p = subprocess.run([str(tree.bin_dir / "avoid-metrics"), "--world", world,
+                                    "--route-width"], stdout=subprocess.PIPE,
+                                   stderr=subprocess.PIPE, text=True, timeout=120)
+                if p.returncode == 0:
+                    widths[world] = json.loads(p.stdout)["route_width_m"]
+        r["route_width_m"] = widths[world]
+
+
+def goals_by_route_width(results):
+    """Goal runs per controller and route-width bin: runs, goals reached."""
+    rows = []
+    edges = ROUTE_WIDTH_BINS + (math.inf,)
+    for ctl in sorted({label_of(r) for r in results if r["spec"]["controller"] == "goal"}):
+        for lo, hi in zip(edges, edges[1:]):
+            rs = [r for r in results if label_of(r) == ctl and r["status"] == "ok"
+                  and r.get("route_width_m") is not None and lo <= r["route_width_m"] < hi]
+            if rs:
+                rows.append({"controller": ctl, "from_m": lo, "to_m": hi, "runs": len(rs),
+                             "reached": sum(1 for r in rs if goal_of(r)[0])})
+    return rows
+
+
+def goals_markdown(rows):
+    lines = ["| controller | widest route m | goal runs | reached | share |", "|---|---|---|---|---|"]
+    for g in rows:
+        span = f"{g['from_m']:.1f} - {g['to_m']:.1f}" if g["to_m"] != math.inf \
+            else f"{g['from_m']:.1f} and wider"
+        lines.append(f"| {g['controller']} | {span} | {g['runs']} | {g['reached']} | "
+                     f"{100 * g['reached'] / g['runs']:.0f} % |")
+    return "\n".join(lines)
 
 
 def _mean(xs):
@@ -318,13 +365,19 @@ def write_outputs(out, results, log=print):
             w.writerow(r)
     failed = [{"run_id": r["run_id"], "cause": r.get("cause", "")} for r in results
               if r["status"] != "ok"]
+    by_width = goals_by_route_width(results)
     (out / "summary.json").write_text(json.dumps({"groups": rows, "failed": failed,
+                                                  "goals_by_route_width": by_width,
                                                   "runs": len(results)}, indent=1) + "\n")
     made = plots(out, rows)
     worst = sorted((r for r in results), key=badness, reverse=True)[:6]
     md = ["# Avoidance benchmark", "",
           f"{len(results)} runs ({len(failed)} failed), written {time.strftime('%Y-%m-%d %H:%M')}.",
           "", table_markdown(rows), ""]
+    if by_width:
+        md += ["## Goals reached by the width of the widest route", "",
+               "The roomiest way from start to goal, at its narrowest place (static obstacles "
+               "only; the robot is 0.50 m wide).", "", goals_markdown(by_width), ""]
     if failed:
         md += ["## Failed runs", ""] + [f"- `{f['run_id']}`: {f['cause']}" for f in failed] + [""]
     if made:
@@ -444,6 +497,7 @@ def main(argv):
         out.mkdir(parents=True, exist_ok=True)
         if args.report_only:
             results = list(load_results(out).values())
+            _check_built(tree, False)
         else:
             _check_built(tree, args.camera)
             specs = build_plan(args, tree, out)
@@ -452,6 +506,7 @@ def main(argv):
                   f"{'stereo' if args.camera else 'sonar only'}) in {out}", flush=True)
             results = run_plan(specs, out, tree, args.resume, domains,
                                log=lambda s: print(s, flush=True))
+        add_route_widths(tree, results)
         write_outputs(out, results)
     except (ValueError, RuntimeError, OSError) as e:
         print(f"experiment avoid: {e}", file=sys.stderr)

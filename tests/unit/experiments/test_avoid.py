@@ -106,11 +106,26 @@ class AvoidSummary(unittest.TestCase):
         worst = sorted(rs, key=avoid.badness, reverse=True)
         self.assertEqual(worst[0]["metrics"]["static_collisions"], 1)
 
+    def test_goals_by_route_width(self):
+        rs = []
+        for width, reached in ((0.6, False), (0.65, True), (0.8, False), (1.3, True), (1.3, True)):
+            r = result("room", "goal", goal_reached=reached,
+                       time_to_goal_s=40.0 if reached else -1.0)
+            r["route_width_m"] = width
+            rs.append(r)
+        rs.append(result("room", "published"))  # no goal: not in the table
+        by = [(g["from_m"], g["runs"], g["reached"]) for g in avoid.goals_by_route_width(rs)]
+        self.assertEqual(by, [(0.0, 2, 1), (0.7, 1, 0), (1.2, 2, 2)])
+        self.assertIn("1.2 and wider | 2 | 2 | 100 %", avoid.goals_markdown(
+            avoid.goals_by_route_width(rs)))
+
     def test_outputs(self):
         with tempfile.TemporaryDirectory() as d:
             out = Path(d)
             rs = [result(), result("office", "goal", goal_reached=True, time_to_goal_s=50.0)]
+            rs[1]["route_width_m"] = 0.9
             avoid.write_outputs(out, rs, log=lambda s: None)
+            self.assertIn("widest route", (out / "report.md").read_text())
             rows = (out / "results.csv").read_text().splitlines()
             self.assertEqual(len(rows), 3)
             self.assertIn("time_to_goal [s]", rows[0])

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim_ode/free_space_grid.h"
+#include "sim_ode/route_width.h"
 #include "sim_ode/world_generator.h"
 #include "sim_ode/world_loader.h"
 #include "sim_ode/world_validity.h"
@@ -48,6 +49,23 @@ TEST(FreeSpaceGrid, AGapNarrowerThanTheRobotHasNoRouteAWiderOneHas) {
   EXPECT_NEAR(wide.route_length_m, 4.0, 0.3);
   const Validity v = validity.check(split_room(0.45));
   EXPECT_NE(v.problem.find("no route"), std::string::npos) << v.problem;
+}
+
+TEST(RouteWidth, TheWidestRoutesNarrowestPlaceIsTheOpening) {
+  for (double gap : {0.6, 1.0, 1.5}) {
+    const auto r = widest_route(split_room(gap));
+    ASSERT_TRUE(r) << gap;
+    EXPECT_NEAR(r->width_m, gap, 0.1) << gap;  // within two grid cells
+    EXPECT_NEAR(r->length_m, 4.0, 0.4) << gap;
+  }
+  // Wider than the rooms themselves allow: capped at the search's top.
+  EXPECT_LE(widest_route(split_room(3.0))->width_m, 4.0 + 1e-9);
+}
+
+TEST(RouteWidth, NoGoalNoRoute) {
+  WorldSpec spec = split_room(1.0);
+  spec.goal.reset();
+  EXPECT_FALSE(widest_route(spec));
 }
 
 TEST(FreeSpaceGrid, ReachableAreaStopsAtWalls) {
