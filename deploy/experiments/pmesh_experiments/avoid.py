@@ -27,10 +27,15 @@ from pathlib import Path
 from . import avoid_run, mesh_run, report, results as results_file, sweep
 
 KINDS = ("corridor", "room", "doorways", "office")
+REGRESSION_DIR = Path(__file__).resolve().parents[1] / "presets" / "avoid-regression"
 PRESETS = {
     # A few short runs: a corridor and an office, both controllers, sonar only, fast.
     "ci": {"worlds": "corridor:1,office:1", "controller": "both",
            "duration": 20.0, "speed": 4.0},
+    # The kept worlds where failures were found and fixed (presets/avoid-regression/README.md):
+    # every goal must be reached.
+    "regression": {"world_files": sorted(str(p) for p in REGRESSION_DIR.glob("*.yaml")),
+                   "controller": "goal", "duration": 90.0, "speed": 4.0, "expect_goals": True},
     # The benchmark.
     "full": {"worlds": "corridor:50,room:50,doorways:50,office:50", "controller": "both",
              "duration": 120.0, "speed": 2.0},
@@ -471,13 +476,18 @@ def main(argv):
     ap.add_argument("--domains", default="195-214", help="DDS domains to use, A-B (default 195-214)")
     ap.add_argument("--check", action="store_true",
                     help="exit 1 unless every run is ok and its figures consistent (the CI preset)")
+    ap.add_argument("--expect-goals", action="store_true",
+                    help="with --check: every goal run must also reach its goal (the regression "
+                         "preset)")
     args = ap.parse_args(argv)
     preset = PRESETS.get(args.preset, {})
     args.worlds = args.worlds or preset.get("worlds")
     args.controller = args.controller or preset.get("controller", "published")
     args.duration = args.duration or preset.get("duration", 120.0)
     args.speed = args.speed or preset.get("speed", 2.0)
-    if args.preset == "ci":
+    args.world_file = args.world_file or preset.get("world_files")
+    args.expect_goals = args.expect_goals or preset.get("expect_goals", False)
+    if args.preset in ("ci", "regression"):
         args.check = True
     try:
         if not args.worlds and not args.world_file and not args.report_only:
@@ -513,6 +523,9 @@ def main(argv):
         return 2
     if args.check:
         problems = consistency_problems(results) + file_problems(out, results)
+        if args.expect_goals:
+            problems += [f"{r['run_id']}: goal not reached ({describe(r)})" for r in results
+                         if r["spec"]["controller"] == "goal" and not goal_of(r)[0]]
         for p in problems:
             print(f"check: {p}", file=sys.stderr)
         if problems:

@@ -18,3 +18,18 @@ set_tests_properties(avoid_benchmark_ci PROPERTIES
   LABELS "integration;experiments"
   TIMEOUT 400
   ENVIRONMENT "PMESH_BIN_DIR=${PROJECT_BINARY_DIR}/bin;PMESH_BUILD_DIR=${PROJECT_BINARY_DIR}")
+
+# The regression preset: the goal-seeking controller in each kept world where a failure was found
+# and fixed (deploy/experiments/presets/avoid-regression/README.md); --check with every goal
+# reached.
+get_property(_domain GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN)
+math(EXPR _next "${_domain} + 1")
+set_property(GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN ${_next})
+add_test(NAME avoid_regression
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/deploy/experiments/run_experiment.py
+                 avoid --preset regression --fresh
+                 --out ${PROJECT_BINARY_DIR}/tests/avoid_regression --domains ${_domain}-${_domain})
+set_tests_properties(avoid_regression PROPERTIES
+  LABELS "integration;experiments"
+  TIMEOUT 300
+  ENVIRONMENT "PMESH_BIN_DIR=${PROJECT_BINARY_DIR}/bin;PMESH_BUILD_DIR=${PROJECT_BINARY_DIR}")
