@@ -52,8 +52,7 @@ int main(int argc, char** argv) {
     if (route_width) {
       const auto r = pmesh::sim::widest_route(spec);
       if (!r) throw std::runtime_error(world + ": no goal, or no route from the start to it");
-      std::printf("{\"route_width_m\": %.3f, \"route_length_m\": %.2f}\n", r->width_m,
-                  r->length_m);
+      std::printf("{\"route_width_m\": %.3f, \"route_length_m\": %.2f}\n", r->width_m, r->length_m);
       return 0;
     }
     if (trajectory.empty()) throw std::runtime_error("--trajectory FILE is needed");

@@ -62,8 +62,11 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
     return d;
   }
 
-  EngineInputs inputs{d.inputs.left_front.value_m, d.inputs.right_front.value_m,
-                      d.inputs.front.value_m};
+  // The rule base sees the distances scaled (1: as measured); the turn hold and the emergency
+  // stop keep the measured ones.
+  const double ks = config_.side_scale, kf = config_.front_scale;
+  EngineInputs inputs{ks * d.inputs.left_front.value_m, ks * d.inputs.right_front.value_m,
+                      kf * d.inputs.front.value_m};
   goal_side_ = 0;
   if (goal_) {
     d.goal = goal_->view(now_ns);

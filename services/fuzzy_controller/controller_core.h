@@ -48,6 +48,13 @@ struct TurnHoldConfig {
 };
 
 struct ControllerConfig {
+  // The side distances (left_front, right_front) and the front one are multiplied by these
+  // before the rule base sees them (1: the published controller). Above 1 the robot acts as if
+  // obstacles were farther: it goes closer to them and into narrower gaps, with the turn hold
+  // and the emergency stop (on measured distances) as the guards. An experiment's knob for what
+  // the membership functions' widths cost (the avoidance benchmark).
+  double side_scale = 1.0;
+  double front_scale = 1.0;
   FusionConfig fusion;
   SafetyConfig safety;
   TurnHoldConfig turn_hold;

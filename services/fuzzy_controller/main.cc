@@ -159,6 +159,15 @@ int main(int argc, char** argv) {
                  "goal mode: give a boundary up after following it this long, s")
       ->check(checked(Range::closed(5, 3600, "s")))
       ->capture_default_str();
+  app.add_option("--side-scale", config.controller.side_scale,
+                 "multiply left_front and right_front by this before the rule base (1: the "
+                 "published controller; above 1 it passes nearer obstacles, into narrower gaps)")
+      ->check(checked(Range::closed(0.5, 3, "")))
+      ->capture_default_str();
+  app.add_option("--front-scale", config.controller.front_scale,
+                 "multiply front by this before the rule base (1: the published controller)")
+      ->check(checked(Range::closed(0.5, 3, "")))
+      ->capture_default_str();
   app.add_option("--goal-radius", goal_radius, "the goal is reached within this distance, m")
       ->check(checked(Range::closed(0.05, 10, "m")))
       ->capture_default_str();

@@ -192,3 +192,41 @@ TEST(ControllerCore, ScanTimeoutIsConfigurable) {
 
 }  // namespace
 }  // namespace pmesh::fuzzy
+
+namespace pmesh::fuzzy {
+namespace {
+
+// The rule base's view scaled (--side-scale, --front-scale): the engine answers for the scaled
+// distances, the decision's inputs stay the measured ones.
+TEST(ControllerCoreScaling, SideScaleMakesANearSideLookFarther) {
+  const SonarSnapshot s = testing::scan({0.3, 0.3, 5, 5, 5, 5, 5, 5});  // the left side near
+  ControllerCore plain = make_core();
+  ControllerConfig scaled_config;
+  scaled_config.side_scale = 2.0;
+  ControllerCore scaled = make_core(scaled_config);
+  const Decision a = plain.step(s, std::nullopt, testing::kNow);
+  const Decision b = scaled.step(s, std::nullopt, testing::kNow);
+  EXPECT_DOUBLE_EQ(a.inputs.left_front.value_m, b.inputs.left_front.value_m);  // measured
+  const double turn_a = a.left_mps - a.right_mps, turn_b = b.left_mps - b.right_mps;
+  EXPECT_GT(turn_a, 0);       // away from the near left side, to the right
+  EXPECT_LT(turn_b, turn_a);  // at 0.6 m (as seen) less hard
+  // The same as a plain core given the doubled distance.
+  const Decision c =
+      plain.step(testing::scan({0.6, 0.6, 5, 5, 5, 5, 5, 5}), std::nullopt, testing::kNow);
+  EXPECT_NEAR(b.fuzzy_left_mps, c.fuzzy_left_mps, 1e-9);
+  EXPECT_NEAR(b.fuzzy_right_mps, c.fuzzy_right_mps, 1e-9);
+}
+
+TEST(ControllerCoreScaling, FrontScaleSlowsLater) {
+  const SonarSnapshot s = testing::scan({5, 5, 5, 1.0, 1.0, 5, 5, 5});  // something 1 m ahead
+  ControllerCore plain = make_core();
+  ControllerConfig scaled_config;
+  scaled_config.front_scale = 1.5;
+  ControllerCore scaled = make_core(scaled_config);
+  const Decision a = plain.step(s, std::nullopt, testing::kNow);
+  const Decision b = scaled.step(s, std::nullopt, testing::kNow);
+  EXPECT_GT(b.fuzzy_left_mps + b.fuzzy_right_mps, a.fuzzy_left_mps + a.fuzzy_right_mps);
+}
+
+}  // namespace
+}  // namespace pmesh::fuzzy
