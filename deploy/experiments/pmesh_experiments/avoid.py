@@ -136,6 +136,37 @@ def build_plan(args, tree, out):
     return specs
 
 
+def merge_results(dirs, out):
+    """OUT/results.jsonl from the sweeps in `dirs` (a run id found twice: the later folder's)."""
+    merged = {}
+    for d in dirs:
+        if not (d / "results.jsonl").exists():
+            raise ValueError(f"--merge {d}: no results.jsonl there")
+        merged.update(load_results(d))
+    with (out / "results.jsonl").open("w") as f:
+        for r in merged.values():
+            f.write(json.dumps(r) + "\n")
+    return merged
+
+
+def keep_in(out, r):
+    """The run's picture (and its world file) inside OUT, for a report of merged sweeps whose
+    run folders lie elsewhere; returns the picture's path relative to OUT, or None."""
+    pic = Path(r.get("run_dir", "")) / "trajectory.png"
+    if not pic.exists():
+        return None
+    if out in pic.parents:
+        return pic.relative_to(out)
+    dest = out / "runs" / r["run_id"]
+    dest.mkdir(parents=True, exist_ok=True)
+    shutil.copy2(pic, dest / "trajectory.png")
+    world = Path(r["spec"]["world"])
+    if world.exists():
+        (out / "worlds").mkdir(exist_ok=True)
+        shutil.copy2(world, out / "worlds" / world.name)
+    return (dest / "trajectory.png").relative_to(out)
+
+
 def load_results(out):
     path = out / "results.jsonl"
     results = {}
@@ -389,8 +420,7 @@ def write_outputs(out, results, log=print):
         md += ["## Plots", ""] + [f"![{p.stem}](plots/{p.name})" for p in made] + [""]
     md += ["## Worst runs", ""]
     for r in worst:
-        pic = Path(r.get("run_dir", "")) / "trajectory.png"
-        rel = pic.relative_to(out) if pic.exists() and out in pic.parents else None
+        rel = keep_in(out, r)
         md.append(f"- `{r['run_id']}` ({Path(r['spec']['world']).name}): {describe(r)}")
         if rel:
             md += ["", f"  ![{r['run_id']}]({rel})", ""]
@@ -467,6 +497,9 @@ def main(argv):
     ap.add_argument("--resume", action="store_true", help="continue the sweep in --out")
     ap.add_argument("--fresh", action="store_true", help="remove what --out holds first")
     ap.add_argument("--report-only", action="store_true", help="rewrite the outputs from results.jsonl")
+    ap.add_argument("--merge", action="append", metavar="DIR",
+                    help="with --report-only: the results of these sweeps' folders (repeatable; "
+                         "sweeps run apart, e.g. one per kind at once) into --out")
     ap.add_argument("--world-file", action="append",
                     help="a kept generated world to run (repeatable), besides --worlds")
     ap.add_argument("--controller-flags", default="",
@@ -505,6 +538,10 @@ def main(argv):
         if args.fresh and out.exists():
             shutil.rmtree(out)
         out.mkdir(parents=True, exist_ok=True)
+        if args.merge and not args.report_only:
+            raise ValueError("--merge goes with --report-only")
+        if args.merge:
+            merge_results([Path(d) for d in args.merge], out)
         if args.report_only:
             results = list(load_results(out).values())
             _check_built(tree, False)

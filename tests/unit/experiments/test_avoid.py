@@ -119,6 +119,28 @@ class AvoidSummary(unittest.TestCase):
         self.assertIn("1.2 and wider | 2 | 2 | 100 %", avoid.goals_markdown(
             avoid.goals_by_route_width(rs)))
 
+    def test_merge_and_pictures_kept_in_out(self):
+        import json
+        with tempfile.TemporaryDirectory() as d:
+            d = Path(d)
+            a, b, out = d / "a", d / "b", d / "out"
+            for sweep, rid in ((a, "room-1-goal"), (b, "room-2-goal")):
+                run = sweep / "runs" / rid
+                run.mkdir(parents=True)
+                (run / "trajectory.png").write_bytes(b"png")
+                r = result("room", "goal")
+                r["run_id"], r["run_dir"] = rid, str(run)
+                (sweep / "results.jsonl").write_text(json.dumps(r) + "\n")
+            out.mkdir()
+            merged = avoid.merge_results([a, b], out)
+            self.assertEqual(sorted(merged), ["room-1-goal", "room-2-goal"])
+            self.assertEqual(len((out / "results.jsonl").read_text().splitlines()), 2)
+            rel = avoid.keep_in(out, merged["room-2-goal"])
+            self.assertEqual(str(rel), "runs/room-2-goal/trajectory.png")
+            self.assertTrue((out / rel).exists())
+            with self.assertRaises(ValueError):
+                avoid.merge_results([d / "nothing"], out)
+
     def test_outputs(self):
         with tempfile.TemporaryDirectory() as d:
             out = Path(d)
