@@ -51,6 +51,7 @@ COLUMNS = [
     ("duration", "s", lambda r: r["metrics"]["duration_s"]),
     ("static_collisions", "", lambda r: r["metrics"]["static_collisions"]),
     ("moving_collisions", "", lambda r: r["metrics"]["moving_collisions"]),
+    ("moving_collisions_driving", "", lambda r: r.get("moving_collisions_driving")),
     ("min_clearance", "m", lambda r: r["metrics"]["min_clearance_m"]),
     ("mean_speed", "m/s", lambda r: r["metrics"]["mean_speed_mps"]),
     ("p95_speed", "m/s", lambda r: r["metrics"]["p95_speed_mps"]),
@@ -247,6 +248,30 @@ def add_route_widths(tree, results):
         r["route_width_m"] = widths[world]
 
 
+DRIVING_MPS = 0.05  # the robot's speed above which a contact found it driving, not standing
+
+
+def add_moving_contact_speeds(results):
+    """How many of a run's moving collisions began with the robot driving (over DRIVING_MPS in
+    the trajectory sample where the count rose), kept as moving_collisions_driving: a contact with
+    the robot standing is the walker's doing, one with it driving may have been avoidable."""
+    for r in results:
+        if r["status"] != "ok" or "moving_collisions_driving" in r:
+            continue
+        path = Path(r.get("run_dir", "")) / "trajectory.csv"
+        if not path.exists():
+            r["moving_collisions_driving"] = None
+            continue
+        driving, last = 0, 0
+        with path.open() as f:
+            for row in csv.DictReader(f):
+                n = int(row["moving_collisions"])
+                if n > last and abs(float(row["speed_mps"])) > DRIVING_MPS:
+                    driving += n - last
+                last = max(last, n)
+        r["moving_collisions_driving"] = driving
+
+
 def goals_by_route_width(results):
     """Goal runs per controller and route-width bin: runs, goals reached."""
     rows = []
@@ -297,6 +322,7 @@ def summarize(results):
             "static_collisions": sum(x["static_collisions"] for x in m),
             "runs_with_static_collision": sum(1 for x in m if x["static_collisions"] > 0),
             "moving_collisions": sum(x["moving_collisions"] for x in m),
+            "moving_collisions_driving": sum(r.get("moving_collisions_driving") or 0 for r in ok),
             "min_clearance_m": min((x["min_clearance_m"] for x in m), default=None),
             "mean_min_clearance_m": _mean([x["min_clearance_m"] for x in m]),
             "mean_speed_mps": _mean([x["mean_speed_mps"] for x in m]),
@@ -326,13 +352,15 @@ def table_markdown(rows):
     head = ("| kind | controller | runs ok/all | static coll. (runs) | moving coll. | min clear. m "
             "(mean) | mean speed m/s | p95 | clear-way speed | stuck % | visited % | wide doors "
             "passed | goals reached | time to goal s |")
+    head = head.replace("| moving coll. |", "| moving coll. (driving) |")
     lines = [head, "|" + "---|" * 14]
     for r in rows:
         goals = f"{r['goals_reached']}/{r['goal_runs']}" if r["goal_runs"] else "-"
         doors = f"{r['wide_doors_passed']}/{r['wide_doors']}" if r["wide_doors"] else "-"
         lines.append(
             f"| {r['kind']} | {r['controller']} | {r['ok']}/{r['runs']} | {r['static_collisions']} "
-            f"({r['runs_with_static_collision']}) | {r['moving_collisions']} | "
+            f"({r['runs_with_static_collision']}) | {r['moving_collisions']} "
+            f"({r['moving_collisions_driving']}) | "
             f"{_fmt(r['min_clearance_m'], 3)} ({_fmt(r['mean_min_clearance_m'], 3)}) | "
             f"{_fmt(r['mean_speed_mps'], 3)} | {_fmt(r['p95_speed_mps'], 3)} | "
             f"{_fmt(r['clear_mean_speed_mps'], 3)} | "
@@ -554,6 +582,7 @@ def main(argv):
             results = run_plan(specs, out, tree, args.resume, domains,
                                log=lambda s: print(s, flush=True))
         add_route_widths(tree, results)
+        add_moving_contact_speeds(results)
         write_outputs(out, results)
     except (ValueError, RuntimeError, OSError) as e:
         print(f"experiment avoid: {e}", file=sys.stderr)

@@ -141,6 +141,20 @@ class AvoidSummary(unittest.TestCase):
             with self.assertRaises(ValueError):
                 avoid.merge_results([d / "nothing"], out)
 
+    def test_moving_contacts_while_driving(self):
+        with tempfile.TemporaryDirectory() as d:
+            run = Path(d)
+            rows = ["t_s,speed_mps,moving_collisions", "0.0,0.30,0", "0.05,0.30,1",  # driving
+                    "0.10,0.00,1", "0.15,0.01,2",  # standing: the walker's doing
+                    "0.20,0.25,2"]
+            (run / "trajectory.csv").write_text("\n".join(rows) + "\n")
+            r = result("office", "published", moving_collisions=2)
+            r["run_dir"] = str(run)
+            avoid.add_moving_contact_speeds([r])
+            self.assertEqual(r["moving_collisions_driving"], 1)
+            rows = {(x["kind"], x["controller"]): x for x in avoid.summarize([r])}
+            self.assertEqual(rows[("office", "published")]["moving_collisions_driving"], 1)
+
     def test_outputs(self):
         with tempfile.TemporaryDirectory() as d:
             out = Path(d)
