@@ -198,12 +198,17 @@ namespace {
 
 // The rule base's view scaled (--side-scale, --front-scale): the engine answers for the scaled
 // distances, the decision's inputs stay the measured ones.
+ControllerCore scaled_core(double side, double front) {
+  ControllerConfig config;
+  config.side_scale = side;
+  config.front_scale = front;
+  return make_core(config);
+}
+
 TEST(ControllerCoreScaling, SideScaleMakesANearSideLookFarther) {
   const SonarSnapshot s = testing::scan({0.3, 0.3, 5, 5, 5, 5, 5, 5});  // the left side near
   ControllerCore plain = make_core();
-  ControllerConfig scaled_config;
-  scaled_config.side_scale = 2.0;
-  ControllerCore scaled = make_core(scaled_config);
+  ControllerCore scaled = scaled_core(2.0, 1.0);
   const Decision a = plain.step(s, std::nullopt, testing::kNow);
   const Decision b = scaled.step(s, std::nullopt, testing::kNow);
   EXPECT_DOUBLE_EQ(a.inputs.left_front.value_m, b.inputs.left_front.value_m);  // measured
@@ -220,9 +225,7 @@ TEST(ControllerCoreScaling, SideScaleMakesANearSideLookFarther) {
 TEST(ControllerCoreScaling, FrontScaleSlowsLater) {
   const SonarSnapshot s = testing::scan({5, 5, 5, 1.0, 1.0, 5, 5, 5});  // something 1 m ahead
   ControllerCore plain = make_core();
-  ControllerConfig scaled_config;
-  scaled_config.front_scale = 1.5;
-  ControllerCore scaled = make_core(scaled_config);
+  ControllerCore scaled = scaled_core(1.0, 1.5);
   const Decision a = plain.step(s, std::nullopt, testing::kNow);
   const Decision b = scaled.step(s, std::nullopt, testing::kNow);
   EXPECT_GT(b.fuzzy_left_mps + b.fuzzy_right_mps, a.fuzzy_left_mps + a.fuzzy_right_mps);
