@@ -52,6 +52,8 @@ COLUMNS = [
     ("static_collisions", "", lambda r: r["metrics"]["static_collisions"]),
     ("moving_collisions", "", lambda r: r["metrics"]["moving_collisions"]),
     ("moving_collisions_driving", "", lambda r: r.get("moving_collisions_driving")),
+    ("static_collisions_after_push", "", lambda r: r.get("static_collisions_after_push")),
+    ("static_collisions_turning", "", lambda r: r.get("static_collisions_turning")),
     ("min_clearance", "m", lambda r: r["metrics"]["min_clearance_m"]),
     ("mean_speed", "m/s", lambda r: r["metrics"]["mean_speed_mps"]),
     ("p95_speed", "m/s", lambda r: r["metrics"]["p95_speed_mps"]),
@@ -249,27 +251,57 @@ def add_route_widths(tree, results):
 
 
 DRIVING_MPS = 0.05  # the robot's speed above which a contact found it driving, not standing
+TURNING_RAD_S = 0.2  # a turn rate above this with the robot not driving: turning in place
 
 
-def add_moving_contact_speeds(results):
-    """How many of a run's moving collisions began with the robot driving (over DRIVING_MPS in
-    the trajectory sample where the count rose), kept as moving_collisions_driving: a contact with
-    the robot standing is the walker's doing, one with it driving may have been avoidable."""
+def add_contact_context(results):
+    """What each run's contacts began in, from its trajectory (the sample where a count rose):
+    moving_collisions_driving (the robot driving: maybe avoidable; standing: the walker's doing),
+    static_collisions_after_push (after the run's first moving contact: the walker may have
+    shoved the robot and turned its odometry) and static_collisions_turning (the rest, the robot
+    turning in place: a corner swung into something)."""
     for r in results:
-        if r["status"] != "ok" or "moving_collisions_driving" in r:
+        if r["status"] != "ok" or "static_collisions_turning" in r:
             continue
         path = Path(r.get("run_dir", "")) / "trajectory.csv"
         if not path.exists():
-            r["moving_collisions_driving"] = None
+            r.update(moving_collisions_driving=None, static_collisions_after_push=None,
+                     static_collisions_turning=None)
             continue
-        driving, last = 0, 0
+        driving = after_push = turning = 0
+        moving = static = 0
+        recent = []  # (t, theta) of the last samples, for the turn rate
         with path.open() as f:
             for row in csv.DictReader(f):
-                n = int(row["moving_collisions"])
-                if n > last and abs(float(row["speed_mps"])) > DRIVING_MPS:
-                    driving += n - last
-                last = max(last, n)
-        r["moving_collisions_driving"] = driving
+                t, v = float(row["t_s"]), abs(float(row["speed_mps"]))
+                recent = (recent + [(t, float(row.get("theta_rad", 0) or 0))])[-5:]
+                n_moving, n_static = int(row["moving_collisions"]), int(row["static_collisions"])
+                if n_moving > moving and v > DRIVING_MPS:
+                    driving += n_moving - moving
+                if n_static > static:
+                    dt = recent[-1][0] - recent[0][0]
+                    rate = abs(math.remainder(recent[-1][1] - recent[0][1], 2 * math.pi)) / dt \
+                        if dt > 0 else 0.0
+                    if moving > 0:
+                        after_push += n_static - static
+                    elif v <= DRIVING_MPS * 1.6 and rate > TURNING_RAD_S:
+                        turning += n_static - static
+                moving, static = max(moving, n_moving), max(static, n_static)
+        r.update(moving_collisions_driving=driving, static_collisions_after_push=after_push,
+                 static_collisions_turning=turning)
+
+
+def contacts_markdown(rows):
+    lines = ["| kind | controller | static collisions | after a walker's contact | turning in place, "
+             "no walker before | other | moving collisions | robot driving at the contact |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        other = r["static_collisions"] - r["static_collisions_after_push"] - \
+            r["static_collisions_turning"]
+        lines.append(f"| {r['kind']} | {r['controller']} | {r['static_collisions']} | "
+                     f"{r['static_collisions_after_push']} | {r['static_collisions_turning']} | "
+                     f"{other} | {r['moving_collisions']} | {r['moving_collisions_driving']} |")
+    return "\n".join(lines)
 
 
 def goals_by_route_width(results):
@@ -323,6 +355,9 @@ def summarize(results):
             "runs_with_static_collision": sum(1 for x in m if x["static_collisions"] > 0),
             "moving_collisions": sum(x["moving_collisions"] for x in m),
             "moving_collisions_driving": sum(r.get("moving_collisions_driving") or 0 for r in ok),
+            "static_collisions_after_push": sum(r.get("static_collisions_after_push") or 0
+                                                for r in ok),
+            "static_collisions_turning": sum(r.get("static_collisions_turning") or 0 for r in ok),
             "min_clearance_m": min((x["min_clearance_m"] for x in m), default=None),
             "mean_min_clearance_m": _mean([x["min_clearance_m"] for x in m]),
             "mean_speed_mps": _mean([x["mean_speed_mps"] for x in m]),
@@ -438,6 +473,12 @@ def write_outputs(out, results, log=print):
     md = ["# Avoidance benchmark", "",
           f"{len(results)} runs ({len(failed)} failed), written {time.strftime('%Y-%m-%d %H:%M')}.",
           "", table_markdown(rows), ""]
+    md += ["## What the collisions began in", "",
+           "From each run's trajectory, at the sample where a count rose. A static collision after "
+           "the run's first moving contact may follow a shove by the walker (the robot pushed, its "
+           "odometry turned); one with no walker before and the robot turning in place is a "
+           "corner swung into something; a moving contact with the robot standing is the "
+           "walker's doing.", "", contacts_markdown(rows), ""]
     if by_width:
         md += ["## Goals reached by the width of the widest route", "",
                "The roomiest way from start to goal, at its narrowest place (static obstacles "
@@ -582,7 +623,7 @@ def main(argv):
             results = run_plan(specs, out, tree, args.resume, domains,
                                log=lambda s: print(s, flush=True))
         add_route_widths(tree, results)
-        add_moving_contact_speeds(results)
+        add_contact_context(results)
         write_outputs(out, results)
     except (ValueError, RuntimeError, OSError) as e:
         print(f"experiment avoid: {e}", file=sys.stderr)

@@ -144,16 +144,27 @@ class AvoidSummary(unittest.TestCase):
     def test_moving_contacts_while_driving(self):
         with tempfile.TemporaryDirectory() as d:
             run = Path(d)
-            rows = ["t_s,speed_mps,moving_collisions", "0.0,0.30,0", "0.05,0.30,1",  # driving
-                    "0.10,0.00,1", "0.15,0.01,2",  # standing: the walker's doing
-                    "0.20,0.25,2"]
-            (run / "trajectory.csv").write_text("\n".join(rows) + "\n")
-            r = result("office", "published", moving_collisions=2)
-            r["run_dir"] = str(run)
-            avoid.add_moving_contact_speeds([r])
-            self.assertEqual(r["moving_collisions_driving"], 1)
-            rows = {(x["kind"], x["controller"]): x for x in avoid.summarize([r])}
+            h = "t_s,theta_rad,speed_mps,static_collisions,moving_collisions"
+            turning = [h, "0.0,0.0,0.01,0,0", "0.05,0.05,0.01,0,0", "0.10,0.10,0.01,1,0"]
+            pushed = [h, "0.0,0,0.30,0,0", "0.05,0,0.30,0,1",  # driving
+                      "0.10,0,0.00,0,1", "0.15,0,0.01,0,2",  # standing: the walker's doing
+                      "0.20,0,0.25,1,2"]  # static after a moving contact
+            rs = []
+            for name, rows in (("a", turning), ("b", pushed)):
+                (run / name).mkdir()
+                (run / name / "trajectory.csv").write_text("\n".join(rows) + "\n")
+                r = result("office", "published", static_collisions=1)
+                r["run_dir"] = str(run / name)
+                rs.append(r)
+            avoid.add_contact_context(rs)
+            self.assertEqual((rs[0]["static_collisions_turning"],
+                              rs[0]["static_collisions_after_push"]), (1, 0))
+            self.assertEqual((rs[1]["moving_collisions_driving"],
+                              rs[1]["static_collisions_after_push"],
+                              rs[1]["static_collisions_turning"]), (1, 1, 0))
+            rows = {(x["kind"], x["controller"]): x for x in avoid.summarize(rs)}
             self.assertEqual(rows[("office", "published")]["moving_collisions_driving"], 1)
+            self.assertIn("| 2 | 1 | 1 | 0 |", avoid.contacts_markdown(avoid.summarize(rs)))
 
     def test_outputs(self):
         with tempfile.TemporaryDirectory() as d:
