@@ -469,7 +469,11 @@ def write_outputs(out, results, log=print):
                                                   "goals_by_route_width": by_width,
                                                   "runs": len(results)}, indent=1) + "\n")
     made = plots(out, rows)
-    worst = sorted((r for r in results), key=badness, reverse=True)[:6]
+    # The worst runs of each controller (six in all when there is one controller).
+    labels = sorted({label_of(r) for r in results})
+    per = max(2, 6 // max(1, len(labels)))
+    worst = [w for label in labels for w in sorted(
+        (r for r in results if label_of(r) == label), key=badness, reverse=True)[:per]]
     md = ["# Avoidance benchmark", "",
           f"{len(results)} runs ({len(failed)} failed), written {time.strftime('%Y-%m-%d %H:%M')}.",
           "", table_markdown(rows), ""]
@@ -487,7 +491,8 @@ def write_outputs(out, results, log=print):
         md += ["## Failed runs", ""] + [f"- `{f['run_id']}`: {f['cause']}" for f in failed] + [""]
     if made:
         md += ["## Plots", ""] + [f"![{p.stem}](plots/{p.name})" for p in made] + [""]
-    md += ["## Worst runs", ""]
+    md += ["## Worst runs", "", f"The {per} worst of each controller: failures first, then static "
+           "collisions, moving ones, goals missed, time stuck, clearance.", ""]
     for r in worst:
         rel = keep_in(out, r)
         md.append(f"- `{r['run_id']}` ({Path(r['spec']['world']).name}): {describe(r)}")
