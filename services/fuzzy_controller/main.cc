@@ -173,6 +173,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   boundary.on_hit = !stall_only;
+  const size_t boundary_tuning =
+      app.count("--boundary-stall-only") + app.count("--boundary-stall") +
+      app.count("--boundary-wall-distance") + app.count("--boundary-max-follow");
+  if (!boundary_follow && boundary_tuning > 0) {
+    std::fprintf(stderr, "fuzzy-controller: the --boundary-* settings need --boundary-follow\n");
+    return 2;
+  }
+  if (boundary_follow && goal.empty()) {
+    std::fprintf(stderr, "fuzzy-controller: --boundary-follow needs --goal X,Y (goal mode)\n");
+    return 2;
+  }
   if (boundary_follow) config.controller.boundary = boundary;
   if (!goal.empty()) {
     pmesh::fuzzy::GoalConfig g;

@@ -300,5 +300,17 @@ TEST(FuzzyControllerDds, BrokenRuleBaseFailsWithTheFileName) {
   EXPECT_NE((s.out + s.err).find("broken.fll"), std::string::npos) << s.out << s.err;
 }
 
+TEST(FuzzyControllerDds, BoundarySettingsWithoutTheirModeAreRefused) {
+  const std::string fc = testing::program("fuzzy-controller");
+  const auto tuning =
+      testing::run_program({fc, "--boundary-stall", "5", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(tuning.exit_code, 2);
+  EXPECT_NE(tuning.err.find("need --boundary-follow"), std::string::npos) << tuning.err;
+  const auto no_goal =
+      testing::run_program({fc, "--boundary-follow", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(no_goal.exit_code, 2);
+  EXPECT_NE(no_goal.err.find("needs --goal"), std::string::npos) << no_goal.err;
+}
+
 }  // namespace
 }  // namespace pmesh
