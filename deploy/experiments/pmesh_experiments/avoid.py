@@ -145,7 +145,7 @@ def merge_results(dirs, out):
     for d in dirs:
         if not (d / "results.jsonl").exists():
             raise ValueError(f"--merge {d}: no results.jsonl there")
-        merged.update(load_results(d))
+        merged.update(sweep.load_results(d))
     with (out / "results.jsonl").open("w") as f:
         for r in merged.values():
             f.write(json.dumps(r) + "\n")
@@ -168,20 +168,6 @@ def keep_in(out, r):
         (out / "worlds").mkdir(exist_ok=True)
         shutil.copy2(world, out / "worlds" / world.name)
     return (dest / "trajectory.png").relative_to(out)
-
-
-def load_results(out):
-    path = out / "results.jsonl"
-    results = {}
-    if path.exists():
-        for n, line in enumerate(path.read_text().splitlines(), 1):
-            if line.strip():
-                try:
-                    r = json.loads(line)
-                except ValueError as e:
-                    raise RuntimeError(f"{path}:{n}: not a JSON line ({e}); remove it to resume")
-                results[r["run_id"]] = r
-    return results
 
 
 def label_of(r):
@@ -617,7 +603,7 @@ def main(argv):
         if args.merge:
             merge_results([Path(d) for d in args.merge], out)
         if args.report_only:
-            results = list(load_results(out).values())
+            results = list(sweep.load_results(out).values())
             _check_built(tree, False)
         else:
             _check_built(tree, args.camera)

@@ -9,14 +9,13 @@ metrics.json (avoid-metrics' line) and result.json.
 """
 
 import json
-import os
 import re
 import subprocess
 import time
 from dataclasses import dataclass, field, asdict
 from pathlib import Path
 
-from .mesh_run import alive, bring_down, bring_up, log_tail
+from .mesh_run import alive, bring_down, bring_up, log_tail, start_run
 
 MESH_PROCESSES = ("pioneer-sim", "sip-bridge", "stereo-depth", "fuzzy-controller")
 PORT_BASE = 19000  # the ARCOS port of a run on domain d is PORT_BASE + d (the next free if busy)
@@ -122,17 +121,7 @@ def metrics_of(tree, world, trajectory):
 def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print):
     """Runs `spec`; returns a result dict: status ok/failed, cause, domain, wall_s, the spec, the
     metrics (avoid-metrics' fields) and the simulator's summary line."""
-    spec.validate()
-    run_dir = Path(run_dir).resolve()
-    if run_dir.exists():
-        subprocess.run(["rm", "-rf", str(run_dir)], check=True)
-    run_dir.mkdir(parents=True)
-    started = time.monotonic()
-    result = {"run_id": spec.run_id, "status": "failed", "cause": "", "domain": domain,
-              "wall_s": 0.0, "load_avg_1m": round(os.getloadavg()[0], 2),
-              "started_at": time.strftime("%Y-%m-%dT%H:%M:%S"), "spec": spec.to_dict(),
-              "metrics": None, "run_dir": str(run_dir)}
-    (run_dir / "spec.json").write_text(json.dumps(spec.to_dict(), indent=1) + "\n")
+    run_dir, started, result = start_run(spec, run_dir, domain)
     up_ok = False
     try:
         d, cause = bring_up(

@@ -269,24 +269,32 @@ def bring_down(tree, run_dir):
     return rc
 
 
-def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print):
-    """Runs `spec` in `run_dir` (made afresh) on `domain` (or the next of `domains` when another
-    mesh of this robot runs there). Returns the result: a dict with status 'ok' or 'failed',
-    cause, domain, wall_s, load average, the spec and the probe's metrics (None when failed
-    before the probe wrote any)."""
+def start_run(spec, run_dir, domain, **fields):
+    """The start every experiment's run shares: `spec` checked, `run_dir` made afresh with the
+    spec in spec.json, the clock started. Returns (run_dir resolved, start time, the result as
+    it stands until the run succeeds: failed, no metrics, with `fields` added)."""
     spec.validate()
     run_dir = Path(run_dir).resolve()
     if run_dir.exists():
         subprocess.run(["rm", "-rf", str(run_dir)], check=True)
     run_dir.mkdir(parents=True)
     started = time.monotonic()
-    result = {"run_id": spec.run_id, "status": "failed", "cause": "", "domain": domain,
-              "port": None, "wall_s": 0.0, "load_avg_1m": round(os.getloadavg()[0], 2),
+    result = {"run_id": spec.run_id, "status": "failed", "cause": "", "domain": domain, **fields,
+              "wall_s": 0.0, "load_avg_1m": round(os.getloadavg()[0], 2),
               "started_at": time.strftime("%Y-%m-%dT%H:%M:%S"), "spec": spec.to_dict(),
               "metrics": None, "run_dir": str(run_dir)}
+    (run_dir / "spec.json").write_text(json.dumps(spec.to_dict(), indent=1) + "\n")
+    return run_dir, started, result
+
+
+def run_one(spec, tree, run_dir, domain, domains=(), on_progress=None, log=print):
+    """Runs `spec` in `run_dir` (made afresh) on `domain` (or the next of `domains` when another
+    mesh of this robot runs there). Returns the result: a dict with status 'ok' or 'failed',
+    cause, domain, wall_s, load average, the spec and the probe's metrics (None when failed
+    before the probe wrote any)."""
+    run_dir, started, result = start_run(spec, run_dir, domain, port=None)
     loss = {p: cyclone.loss_per_mille(spec.loss.get(p, 0.0)) for p in MESH_PROCESSES + (PROBE,)}
     cyclone.write_configs(tree.loopback_xml, run_dir / "cdds", loss)
-    (run_dir / "spec.json").write_text(json.dumps(spec.to_dict(), indent=1) + "\n")
     candidates = [domain] + [d for d in domains if d != domain]
     up_ok = False
     try:
