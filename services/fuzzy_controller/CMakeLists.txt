@@ -1,6 +1,7 @@
 # fuzzy-controller: the fuzzy obstacle-avoidance controller (issue 5).
 #   pmesh_fuzzy_core     the DDS-free core: FuzzyEngine, InputFusion, SafetyPolicy, ScanWatchdog,
-#                        GoalTracker, BoundaryFollower, ControllerCore
+#                        GoalTracker, BoundaryFollower, SonarMap, plan_route,
+#                        RouteGuide, TurnClearance, ControllerCore
 #   pmesh_fuzzy_service  the thin DDS adapter around the core
 #   fuzzy-controller     the program (the service, or --eval without DDS)
 add_library(pmesh_fuzzy_core STATIC
@@ -10,6 +11,10 @@ add_library(pmesh_fuzzy_core STATIC
   controller_core.cc
   goal_tracker.cc
   boundary_follower.cc
+  sonar_map.cc
+  route_planner.cc
+  route_guide.cc
+  turn_clearance.cc
   scan_watchdog.cc
   evaluation_report.cc
   internal/fll_checks.cc

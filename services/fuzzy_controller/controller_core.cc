@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace pmesh::fuzzy {
 
@@ -22,7 +23,15 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
         engine_.origin() +
         ": the rule base seeks a goal ('goal_bearing' input) but no goal was given");
   if (config_.goal) goal_.emplace(*config_.goal);
+  if (config_.boundary && config_.route)
+    throw std::invalid_argument("boundary following and a planned route exclude each other");
   if (config_.goal && config_.boundary) boundary_.emplace(*config_.boundary);
+  if (config_.goal && config_.route) route_.emplace(*config_.route);
+  if (config_.turn_clearance || config_.back_off_from_emergency) {
+    TurnClearanceConfig c = config_.turn_clearance.value_or(TurnClearanceConfig{});
+    c.max_reading_age_s = config_.fusion.max_reading_age_s;
+    turn_clearance_.emplace(c);
+  }
 }
 
 void ControllerCore::on_odometry(const OdometrySnapshot& pose) {
@@ -93,6 +102,14 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
       d.boundary_side = b.wall_side;
       d.goal_event = b.event;
     }
+    if (route_) {
+      // view() said the pose is fresh, so there is one.
+      const RouteStep r =
+          route_->step(sonar, *goal_->pose(), {goal_->config().x_m, goal_->config().y_m}, now_ns);
+      inputs.goal_bearing_rad = r.bearing_rad;
+      d.goal_event = r.event;
+      d.route = r;
+    }
     goal_side_ = inputs.goal_bearing_rad >= 0 ? +1 : -1;
     d.goal_bearing_input_rad = inputs.goal_bearing_rad;
   }
@@ -113,6 +130,10 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
   if (auto emergency = safety_.check_emergency(sonar, config_.fusion.max_reading_age_s)) {
     d.mode = emergency->mode;
     d.reason = std::move(emergency->reason);
+    if (config_.back_off_from_emergency && turn_clearance_->rear_clear(sonar)) {
+      d.left_mps = d.right_mps = -turn_clearance_->config().reverse_mps;
+      d.reason += "; backing off (the rear is clear)";
+    }
     return d;
   }
   const bool stereo_front = d.inputs.front.source == Source::Stereo;
@@ -125,11 +146,51 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
                   d.boundary_side > 0 ? "left" : "right", d.goal_bearing_input_rad);
     d.reason += follow;
   }
+  if (d.route) {
+    char route[112];
+    if (d.route->on_route)
+      std::snprintf(route, sizeof route, "; route: waypoint (%.2f, %.2f), %.1f m to go",
+                    d.route->waypoint.x_m, d.route->waypoint.y_m, d.route->route_left_m);
+    else
+      std::snprintf(route, sizeof route, "; no route in the sonar map: heading for the goal");
+    d.reason += route;
+  }
   d.left_mps = d.fuzzy_left_mps;
   d.right_mps = d.fuzzy_right_mps;
   if (wait_for_clear(d, now_ns)) return d;
   apply_turn_hold(d, sonar);
+  apply_turn_clearance(d, sonar);
   return d;
+}
+
+void ControllerCore::apply_turn_clearance(Decision& d, const SonarSnapshot& sonar) {
+  if (!config_.turn_clearance) return;
+  const TurnHoldConfig& c = config_.turn_hold;
+  const double forward = (d.left_mps + d.right_mps) / 2;
+  const double turn = (d.right_mps - d.left_mps) / 2;
+  // Only a tight turn sweeps the corners round (nearly) the centre: the inner wheels stand or
+  // go back, so the robot pivots about a point within its track. Driving on, the rule base's
+  // side inputs and the emergency stop guard the way.
+  if (forward > std::abs(turn) || std::abs(turn) < c.min_turn_mps) return;
+  const int wanted = turn > 0 ? +1 : -1;
+  const TurnPlan plan = turn_clearance_->plan(sonar, wanted);
+  switch (plan.action) {
+    case TurnPlan::Action::Turn:
+      if (plan.direction == wanted) return;
+      std::swap(d.left_mps, d.right_mps);
+      if (held_turn_ != 0) held_turn_ = plan.direction;
+      d.reason += plan.direction > 0 ? "; a right turn would swing a corner into an echo: left"
+                                     : "; a left turn would swing a corner into an echo: right";
+      return;
+    case TurnPlan::Action::Reverse:
+      d.left_mps = d.right_mps = -turn_clearance_->config().reverse_mps;
+      d.reason += "; no turn clear of the echoes beside the robot: backing off";
+      return;
+    case TurnPlan::Action::Stand:
+      d.left_mps = d.right_mps = 0;
+      d.reason += "; boxed in (no turn clear, the rear not clear): standing";
+      return;
+  }
 }
 
 bool ControllerCore::wait_for_clear(Decision& d, int64_t now_ns) {

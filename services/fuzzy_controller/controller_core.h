@@ -26,9 +26,11 @@
 #include "services/fuzzy_controller/fuzzy_engine.h"
 #include "services/fuzzy_controller/goal_tracker.h"
 #include "services/fuzzy_controller/input_fusion.h"
+#include "services/fuzzy_controller/route_guide.h"
 #include "services/fuzzy_controller/safety_policy.h"
 #include "services/fuzzy_controller/scan_watchdog.h"
 #include "services/fuzzy_controller/sensor_snapshot.h"
+#include "services/fuzzy_controller/turn_clearance.h"
 
 namespace pmesh::fuzzy {
 
@@ -74,6 +76,17 @@ struct ControllerConfig {
   // Off by default because the avoidance benchmark found it no better than the rule base alone
   // (services/fuzzy_controller/README.md gives the figures).
   std::optional<BoundaryFollowConfig> boundary;
+  // Goal mode only, off unless given: the rule base steers for a waypoint on a route planned
+  // through the sonar map (RouteGuide) instead of for the goal itself. Not with `boundary`.
+  std::optional<RouteGuideConfig> route;
+  // Off unless given: before any turn in place, check with the whole sonar ring that it would not
+  // swing a corner into something beside the robot (TurnClearance); if it would, turn the other
+  // way, back off, or stand.
+  std::optional<TurnClearanceConfig> turn_clearance;
+  // Off unless set: stopped by the emergency stop, back off at turn_clearance's reverse_mps while
+  // the rear sonars read clear, instead of standing until something moves (the published stop
+  // holds still, which leaves a robot that came too near a wall stuck there).
+  bool back_off_from_emergency = false;
 };
 
 struct Decision {
@@ -81,7 +94,8 @@ struct Decision {
   std::optional<GoalView> goal;  // goal-seeking mode: where the goal was at this step
   int boundary_side = 0;         // goal mode, following a boundary: +1 wall on the left, -1 right
   double goal_bearing_input_rad = 0;  // goal mode: the rule base's goal_bearing input
-  std::string goal_event;  // goal mode: a boundary-following transition at this step, or ""
+  std::string goal_event;             // goal mode: a boundary-following or route transition, or ""
+  std::optional<RouteStep> route;     // goal mode with a planned route: this step's waypoint
   uint64_t stereo_seq = 0;
   FusedInputs inputs;
   double fuzzy_left_mps = 0;  // the engine's output (0 when it did not run)
@@ -125,6 +139,7 @@ class ControllerCore {
 
  private:
   void apply_turn_hold(Decision& d, const SonarSnapshot& sonar);
+  void apply_turn_clearance(Decision& d, const SonarSnapshot& sonar);
   int more_open_side(const SonarSnapshot& sonar) const;
 
   FuzzyEngine engine_;
@@ -134,6 +149,8 @@ class ControllerCore {
   ScanWatchdog watchdog_;
   std::optional<GoalTracker> goal_;
   std::optional<BoundaryFollower> boundary_;  // goal mode with config_.boundary
+  std::optional<RouteGuide> route_;           // goal mode with config_.route
+  std::optional<TurnClearance> turn_clearance_;
   int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
   bool wait_for_clear(Decision& d, int64_t now_ns);
 

@@ -38,6 +38,7 @@ class GoalTracker {
   bool reached() const { return reached_; }
   void mark_reached() { reached_ = true; }
   const GoalConfig& config() const { return config_; }
+  const std::optional<OdometrySnapshot>& pose() const { return pose_; }
 
  private:
   GoalConfig config_;

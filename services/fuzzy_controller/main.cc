@@ -159,6 +159,27 @@ int main(int argc, char** argv) {
                  "goal mode: give a boundary up after following it this long, s")
       ->check(checked(Range::closed(5, 3600, "s")))
       ->capture_default_str();
+  pmesh::fuzzy::RouteGuideConfig route;
+  bool plan_route = false;
+  app.add_flag("--plan-route", plan_route,
+               "goal mode: steer for a waypoint on a route planned through a map drawn from the "
+               "sonars, instead of for the goal itself (off by default; see the README)");
+  app.add_option("--route-clearance", route.planner.clearance_m,
+                 "goal mode with --plan-route: plan no nearer an obstacle than this, m")
+      ->check(checked(Range::closed(0.15, 1, "m")))
+      ->capture_default_str();
+  app.add_option("--route-lookahead", route.lookahead_m,
+                 "goal mode with --plan-route: the waypoint is this far along the route, m")
+      ->check(checked(Range::closed(0.2, 5, "m")))
+      ->capture_default_str();
+  bool turn_clearance = false;
+  app.add_flag("--turn-clearance", turn_clearance,
+               "check with the whole sonar ring that a turn in place would not swing a corner "
+               "into something beside the robot; turn the other way, back off or stand if it "
+               "would (off by default: the published controller has no such check)");
+  app.add_flag("--back-off", config.controller.back_off_from_emergency,
+               "stopped by the emergency stop, back off slowly while the rear sonars read clear "
+               "(off by default: the published emergency stop stands still)");
   app.add_option("--side-scale", config.controller.side_scale,
                  "multiply left_front and right_front by this before the rule base (1: the "
                  "published controller; above 1 it passes nearer obstacles, into narrower gaps)")
@@ -185,6 +206,22 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (boundary_follow) config.controller.boundary = boundary;
+  const size_t route_tuning = app.count("--route-clearance") + app.count("--route-lookahead");
+  if (!plan_route && route_tuning > 0) {
+    std::fprintf(stderr, "fuzzy-controller: the --route-* settings need --plan-route\n");
+    return 2;
+  }
+  if (plan_route && goal.empty()) {
+    std::fprintf(stderr, "fuzzy-controller: --plan-route needs --goal X,Y (goal mode)\n");
+    return 2;
+  }
+  if (plan_route && boundary_follow) {
+    std::fprintf(stderr,
+                 "fuzzy-controller: --plan-route and --boundary-follow exclude each other\n");
+    return 2;
+  }
+  if (plan_route) config.controller.route = route;
+  if (turn_clearance) config.controller.turn_clearance = pmesh::fuzzy::TurnClearanceConfig{};
   if (!goal.empty()) {
     pmesh::fuzzy::GoalConfig g;
     g.x_m = goal[0];

@@ -15,27 +15,7 @@
 namespace pmesh::fuzzy {
 namespace {
 
-// The P3-AT's sixteen sonars (services/arcos/README.md): x, y in metres, heading in degrees.
-constexpr double kPose[16][3] = {
-    {0.147, 0.136, 90},    {0.193, 0.119, 50},     {0.227, 0.079, 30},     {0.245, 0.027, 10},
-    {0.245, -0.027, -10},  {0.227, -0.079, -30},   {0.193, -0.119, -50},   {0.147, -0.136, -90},
-    {-0.144, -0.136, -90}, {-0.189, -0.119, -130}, {-0.223, -0.079, -150}, {-0.241, -0.027, -170},
-    {-0.241, 0.027, 170},  {-0.223, 0.079, 150},   {-0.189, 0.119, 130},   {-0.144, 0.136, 90}};
-
-SonarSnapshot ring(const std::array<double, 8>& front, const std::array<double, 8>& rear) {
-  SonarSnapshot s = testing::scan(front);
-  s.beam_width_rad = 30 * M_PI / 180;
-  for (int i = 0; i < 8; ++i) {
-    const bool echo = rear[i] < 5.0;
-    s.readings.push_back({8 + i, echo ? rear[i] : 5.0, echo, 0.05});
-  }
-  for (int i = 0; i < 16; ++i) {
-    s.readings[i].x_m = kPose[i][0];
-    s.readings[i].y_m = kPose[i][1];
-    s.readings[i].heading_rad = kPose[i][2] * M_PI / 180;
-  }
-  return s;
-}
+using testing::ring;
 
 constexpr std::array<double, 8> kCorridorFront = {0.86, 0.97, 1.3, 2.3, 2.3, 1.3, 0.97, 0.86};
 constexpr std::array<double, 8> kClearRear = {5, 5, 5, 5, 5, 5, 5, 5};

@@ -1,0 +1,77 @@
+#include "services/fuzzy_controller/route_guide.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace pmesh::fuzzy {
+
+RouteGuide::RouteGuide(RouteGuideConfig config) : config_(config), map_(config.map) {}
+
+void RouteGuide::replan(RoutePoint from, RoutePoint goal, std::string& event) {
+  RoutePlannerConfig c = config_.planner;
+  int found_by = 0;
+  route_ = plan_route(map_, from, goal, c);
+  if (route_.found) found_by = 1;
+  if (!route_.found) {
+    c.clearance_m = std::min(c.clearance_m, config_.tight_clearance_m);
+    route_ = plan_route(map_, from, goal, c);
+    if (route_.found) found_by = 2;
+  }
+  if (!route_.found) {
+    c.wall_cost = config_.wall_cost;
+    route_ = plan_route(map_, from, goal, c);
+    if (route_.found) found_by = 3;
+  }
+  static const char* const kEvents[] = {
+      "no route: the goal is outside the sonar map, heading for it",
+      "a free route to the goal again",
+      "only a tight route to the goal (clearance below the planner's)",
+      "no free route in the sonar map: planning through its thinnest wall",
+  };
+  // Say each change of the kind of route, not each replan.
+  if (found_by != last_try_ && !(found_by == 1 && last_try_ == 2)) event = kEvents[found_by];
+  last_try_ = found_by;
+}
+
+RouteStep RouteGuide::step(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
+                           RoutePoint goal, int64_t now_ns) {
+  map_.integrate(sonar, pose);
+  RouteStep s;
+  if (planned_ns_ == INT64_MIN ||
+      static_cast<double>(now_ns - planned_ns_) * 1e-9 >= config_.replan_s) {
+    replan({pose.x_m, pose.y_m}, goal, s.event);
+    planned_ns_ = now_ns;
+  }
+  s.waypoint = goal;
+  if (route_.found && !route_.points.empty()) {
+    // From the route's point nearest the robot, walk lookahead_m along it.
+    const auto& pts = route_.points;
+    size_t nearest = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < pts.size(); ++k) {
+      const double d = std::hypot(pts[k].x_m - pose.x_m, pts[k].y_m - pose.y_m);
+      if (d < best) best = d, nearest = k;
+    }
+    double walked = 0;
+    size_t k = nearest;
+    while (k + 1 < pts.size() && walked < config_.lookahead_m) {
+      walked += std::hypot(pts[k + 1].x_m - pts[k].x_m, pts[k + 1].y_m - pts[k].y_m);
+      ++k;
+    }
+    s.waypoint = k + 1 < pts.size() ? pts[k] : goal;
+    s.on_route = true;
+    s.through_wall = last_try_ == 3;
+    double left = best;
+    for (size_t j = nearest; j + 1 < pts.size(); ++j)
+      left += std::hypot(pts[j + 1].x_m - pts[j].x_m, pts[j + 1].y_m - pts[j].y_m);
+    s.route_left_m = left;
+  } else {
+    s.route_left_m = std::hypot(goal.x_m - pose.x_m, goal.y_m - pose.y_m);
+  }
+  s.bearing_rad = std::remainder(
+      std::atan2(s.waypoint.y_m - pose.y_m, s.waypoint.x_m - pose.x_m) - pose.theta_rad, 2 * M_PI);
+  return s;
+}
+
+}  // namespace pmesh::fuzzy

@@ -1,0 +1,90 @@
+#include "services/fuzzy_controller/sonar_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pmesh::fuzzy {
+
+SonarMap::SonarMap(SonarMapConfig config) : config_(config) {
+  size_ = std::max(1, static_cast<int>(std::ceil(2 * config_.half_extent_m / config_.cell_m)));
+  cells_.assign(static_cast<size_t>(size_) * size_, 0.0f);
+}
+
+bool SonarMap::cell_of(double x_m, double y_m, int& ix, int& iy) const {
+  const double fx = (x_m + config_.half_extent_m) / config_.cell_m;
+  const double fy = (y_m + config_.half_extent_m) / config_.cell_m;
+  if (!(fx >= 0 && fy >= 0 && fx < size_ && fy < size_)) return false;
+  ix = static_cast<int>(fx);
+  iy = static_cast<int>(fy);
+  return true;
+}
+
+void SonarMap::add(int ix, int iy, double step) {
+  float& c = cells_[index(ix, iy)];
+  c = static_cast<float>(std::clamp(c + step, -config_.clamp, config_.clamp));
+}
+
+int SonarMap::integrate(const SonarSnapshot& sonar, const OdometrySnapshot& pose) {
+  int drawn = 0;
+  const double cos_t = std::cos(pose.theta_rad), sin_t = std::sin(pose.theta_rad);
+  // A sender that gives no beam width: a narrow cone (10 degrees), which claims less free space
+  // than assuming the P3-AT's 30.
+  const double half_beam = sonar.beam_width_rad > 0 ? sonar.beam_width_rad / 2 : 0.087;
+  for (const SonarRange& r : sonar.readings) {
+    if (!(r.age_s >= 0 && r.age_s <= config_.max_reading_age_s)) continue;
+    if (!(r.range_m > 0) || !std::isfinite(r.range_m)) continue;
+    if (r.index < 0 || r.index > 255) continue;
+    if (static_cast<size_t>(r.index) >= drawn_fired_ns_.size())
+      drawn_fired_ns_.resize(static_cast<size_t>(r.index) + 1, INT64_MIN);
+    const int64_t fired_ns = sonar.stamp_ns - static_cast<int64_t>(r.age_s * 1e9);
+    // The same reading comes again in the next scans, a little older: draw it once. (1 ms of
+    // slack for the age's rounding.)
+    if (fired_ns <= drawn_fired_ns_[r.index] + 1'000'000) continue;
+    drawn_fired_ns_[r.index] = fired_ns;
+    const double x = pose.x_m + cos_t * r.x_m - sin_t * r.y_m;
+    const double y = pose.y_m + sin_t * r.x_m + cos_t * r.y_m;
+    draw_reading(x, y, pose.theta_rad + r.heading_rad, half_beam, r.range_m,
+                 r.echo && r.range_m < sonar.max_range_m);
+    ++drawn;
+  }
+  return drawn;
+}
+
+void SonarMap::draw_reading(double x_m, double y_m, double heading_rad, double half_beam_rad,
+                            double range_m, bool echo) {
+  const double free_to = std::min(echo ? range_m - config_.cell_m : range_m, config_.free_range_m);
+  const bool mark_echo = echo && range_m <= config_.echo_range_m;
+  const double reach = mark_echo ? range_m + config_.cell_m : free_to;
+  if (!(reach > 0)) return;
+  int x0, y0, x1, y1;
+  // The cone's bounding box, clipped to the grid.
+  const double lo_x = std::max(x_m - reach, -config_.half_extent_m);
+  const double lo_y = std::max(y_m - reach, -config_.half_extent_m);
+  const double hi_x = std::min(x_m + reach, config_.half_extent_m - 1e-9);
+  const double hi_y = std::min(y_m + reach, config_.half_extent_m - 1e-9);
+  if (!(lo_x <= hi_x && lo_y <= hi_y) || !cell_of(lo_x, lo_y, x0, y0) ||
+      !cell_of(hi_x, hi_y, x1, y1))
+    return;
+  const double half_cell = config_.cell_m / 2;
+  // The echo's band is a cell and a half wide, so that an arc across the grid leaves no gaps.
+  const double echo_band = 0.75 * config_.cell_m;
+  for (int iy = y0; iy <= y1; ++iy) {
+    for (int ix = x0; ix <= x1; ++ix) {
+      const double dx = x_of(ix) - x_m, dy = y_of(iy) - y_m;
+      const double d = std::hypot(dx, dy);
+      if (d > reach) continue;
+      // A cell is in the cone when its centre is, or (near the apex) when it is within half a
+      // cell of the axis.
+      const double off = std::abs(std::remainder(std::atan2(dy, dx) - heading_rad, 2 * M_PI));
+      const bool near_axis = d * std::sin(std::min(off, M_PI / 2)) <= half_cell;
+      if (!(off <= half_beam_rad || near_axis)) continue;
+      const bool arc_middle = off <= config_.echo_half_angle_rad || near_axis;
+      if (mark_echo && arc_middle && std::abs(d - range_m) <= echo_band)
+        add(ix, iy, config_.echo_step);
+      else if (d < free_to)
+        add(ix, iy, -config_.free_step);
+    }
+  }
+}
+
+}  // namespace pmesh::fuzzy
