@@ -182,13 +182,17 @@ void ControllerCore::apply_turn_clearance(Decision& d, const SonarSnapshot& sona
       d.reason += plan.direction > 0 ? "; a right turn would swing a corner into an echo: left"
                                      : "; a left turn would swing a corner into an echo: right";
       return;
+    case TurnPlan::Action::Forward:
+      d.left_mps = d.right_mps = turn_clearance_->config().reverse_mps;
+      d.reason += "; the turn would swing the rear into an echo: moving forward first";
+      return;
     case TurnPlan::Action::Reverse:
       d.left_mps = d.right_mps = -turn_clearance_->config().reverse_mps;
-      d.reason += "; no turn clear of the echoes beside the robot: backing off";
+      d.reason += "; the turn would swing the front into an echo: backing off first";
       return;
     case TurnPlan::Action::Stand:
       d.left_mps = d.right_mps = 0;
-      d.reason += "; boxed in (no turn clear, the rear not clear): standing";
+      d.reason += "; boxed in (no turn clear, no room to move): standing";
       return;
   }
 }

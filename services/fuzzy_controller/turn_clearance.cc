@@ -26,7 +26,7 @@ std::vector<TurnClearance::Point> TurnClearance::echo_points(const SonarSnapshot
   return points;
 }
 
-double TurnClearance::free_angle(const std::vector<Point>& points, int direction) const {
+TurnClearance::Sweep TurnClearance::sweep(const std::vector<Point>& points, int direction) const {
   const double hl = config_.half_length_m + config_.margin_m;
   const double hw = config_.half_width_m + config_.margin_m;
   // Small steps: a corner moves 1 cm a step, less than the margin.
@@ -43,39 +43,50 @@ double TurnClearance::free_angle(const std::vector<Point>& points, int direction
     const double c = std::cos(-direction * a), s = std::sin(-direction * a);
     for (const Point& p : outside) {
       const double x = c * p.x - s * p.y, y = s * p.x + c * p.y;
-      if (std::abs(x) <= hl && std::abs(y) <= hw) return std::max(0.0, a - step);
+      if (std::abs(x) <= hl && std::abs(y) <= hw) return {std::max(0.0, a - step), p};
     }
   }
-  return config_.check_angle_rad;
+  return {config_.check_angle_rad, std::nullopt};
+}
+
+double TurnClearance::free_angle(const std::vector<Point>& points, int direction) const {
+  return sweep(points, direction).angle;
+}
+
+std::optional<TurnClearance::Point> TurnClearance::first_blocker(const std::vector<Point>& points,
+                                                                 int direction) const {
+  return sweep(points, direction).blocker;
+}
+
+bool TurnClearance::group_clear(const SonarSnapshot& sonar, const std::vector<int>& group,
+                                double clear_m) const {
+  bool any = false;
+  for (const SonarRange& r : sonar.readings) {
+    if (std::find(group.begin(), group.end(), r.index) == group.end()) continue;
+    if (!(r.age_s >= 0 && r.age_s <= config_.max_reading_age_s)) continue;
+    any = true;
+    if (fresh_echo(r, sonar, config_.max_reading_age_s) && r.range_m < clear_m) return false;
+  }
+  return any;  // no fresh reading at all: not known to be clear
 }
 
 bool TurnClearance::rear_clear(const SonarSnapshot& sonar) const {
-  bool any = false;
-  for (const SonarRange& r : sonar.readings) {
-    if (std::find(config_.rear_sonars.begin(), config_.rear_sonars.end(), r.index) ==
-        config_.rear_sonars.end())
-      continue;
-    if (!(r.age_s >= 0 && r.age_s <= config_.max_reading_age_s)) continue;
-    any = true;
-    if (fresh_echo(r, sonar, config_.max_reading_age_s) && r.range_m < config_.rear_clear_m)
-      return false;
-  }
-  return any;  // no fresh rear reading at all: not known to be clear
+  return group_clear(sonar, config_.rear_sonars, config_.rear_clear_m);
+}
+
+bool TurnClearance::front_clear(const SonarSnapshot& sonar) const {
+  return group_clear(sonar, config_.front_sonars, config_.creep_front_m);
 }
 
 TurnPlan TurnClearance::plan(const SonarSnapshot& sonar, int wanted) const {
   const int want = wanted >= 0 ? +1 : -1;
   const std::vector<Point> points = echo_points(sonar);
-  const double full = config_.check_angle_rad;
-  if (free_angle(points, want) >= full) return {TurnPlan::Action::Turn, want};
-  if (free_angle(points, -want) >= full) return {TurnPlan::Action::Turn, -want};
-  // Neither way is clear. Backing off helps when what blocks the turn is ahead of the centre.
-  const double hl = config_.half_length_m + config_.margin_m;
-  const double reach = std::hypot(hl, config_.half_width_m + config_.margin_m);
-  bool blocked_ahead = false;
-  for (const Point& p : points)
-    if (p.x > 0 && std::hypot(p.x, p.y) <= reach) blocked_ahead = true;
-  if (blocked_ahead && rear_clear(sonar)) return {TurnPlan::Action::Reverse, 0};
+  const Sweep wanted_way = sweep(points, want);
+  if (!wanted_way.blocker) return {TurnPlan::Action::Turn, want};
+  // Free the wanted turn by moving away from what blocks it, if the way is clear.
+  if (wanted_way.blocker->x < 0 && front_clear(sonar)) return {TurnPlan::Action::Forward, 0};
+  if (wanted_way.blocker->x >= 0 && rear_clear(sonar)) return {TurnPlan::Action::Reverse, 0};
+  if (!sweep(points, -want).blocker) return {TurnPlan::Action::Turn, -want};
   return {TurnPlan::Action::Stand, 0};
 }
 

@@ -36,6 +36,12 @@ PRESETS = {
     # every goal must be reached.
     "regression": {"world_files": sorted(str(p) for p in REGRESSION_DIR.glob("*.yaml")),
                    "controller": "goal", "duration": 90.0, "speed": 4.0, "expect_goals": True},
+    # The kept scenes where a safety option fixed a failure (presets/avoid-regression/README.md):
+    # the published controller with the options, and no static collision.
+    "regression-safety": {
+        "world_files": sorted(str(p) for p in (REGRESSION_DIR / "safety").glob("*.yaml")),
+        "controller": "published", "controller_flags": "--turn-clearance --back-off",
+        "tag": "safe", "duration": 30.0, "speed": 4.0, "expect_no_static": True},
     # The issue's benchmark.
     "full": {"worlds": "corridor:50,room:50,doorways:50,office:50", "controller": "both",
              "duration": 120.0, "speed": 2.0},
@@ -104,12 +110,19 @@ def generate(tree, kind, seed, out_dir, movers=True):
 
 
 def kept_world(path):
-    """(kind, seed) of a world file the generator wrote (its `generated:` line)."""
+    """(kind, seed) of a kept world file: the generator's (its `generated:` line), or for a world
+    drawn by hand (a regression scene) its `name:` as the kind and seed 0, so its runs and table
+    rows are its own."""
     import re
-    m = re.search(r"^generated: \{kind: (\w+), seed: (\d+)\}", Path(path).read_text(), re.M)
-    if not m:
-        raise ValueError(f"{path}: not a generated world (no 'generated: {{kind, seed}}' line)")
-    return m.group(1), int(m.group(2))
+    text = Path(path).read_text()
+    m = re.search(r"^generated: \{kind: (\w+), seed: (\d+)\}", text, re.M)
+    if m:
+        return m.group(1), int(m.group(2))
+    n = re.search(r"^name: ([A-Za-z0-9_]+)\s*$", text, re.M)
+    if not n:
+        raise ValueError(f"{path}: neither a generated world ('generated: {{kind, seed}}') nor a "
+                         "named one ('name: NAME')")
+    return n.group(1), 0
 
 
 def build_plan(args, tree, out):
@@ -512,7 +525,7 @@ def consistency_problems(results):
             problems.append(f"{rid}: a share outside [0, 1]")
         if m["doors_passed"] > m["doors"] or m["wide_doors_passed"] > m["wide_doors"]:
             problems.append(f"{rid}: more doors passed than there are")
-        if not m["has_goal"]:
+        if not m["has_goal"] and r["spec"]["kind"] in KINDS:
             problems.append(f"{rid}: a generated world without a goal")
         if m["goal_reached"] != (m["time_to_goal_s"] >= 0):
             problems.append(f"{rid}: goal reached and time to goal disagree")
@@ -561,7 +574,8 @@ def main(argv):
                     help="with --report-only: the results of these sweeps' folders (repeatable; "
                          "sweeps run apart, e.g. one per kind at once) into --out")
     ap.add_argument("--world-file", action="append",
-                    help="a kept generated world to run (repeatable), besides --worlds")
+                    help="a kept world to run (repeatable), besides --worlds: a generated one, or "
+                         "one drawn by hand (its name is then its kind)")
     ap.add_argument("--controller-flags", default="",
                     help="more fuzzy-controller flags for every run, e.g. '--wait-when-blocked 4'")
     ap.add_argument("--tag", default="",
@@ -572,6 +586,9 @@ def main(argv):
     ap.add_argument("--expect-goals", action="store_true",
                     help="with --check: every goal run must also reach its goal (the regression "
                          "preset)")
+    ap.add_argument("--expect-no-static-collisions", action="store_true",
+                    help="with --check: no run may touch a static obstacle (the regression-safety "
+                         "preset)")
     args = ap.parse_args(argv)
     preset = PRESETS.get(args.preset, {})
     args.worlds = args.worlds or preset.get("worlds")
@@ -580,7 +597,11 @@ def main(argv):
     args.speed = args.speed or preset.get("speed", 2.0)
     args.world_file = args.world_file or preset.get("world_files")
     args.expect_goals = args.expect_goals or preset.get("expect_goals", False)
-    if args.preset in ("ci", "regression"):
+    args.expect_no_static_collisions = (args.expect_no_static_collisions
+                                        or preset.get("expect_no_static", False))
+    args.controller_flags = args.controller_flags or preset.get("controller_flags", "")
+    args.tag = args.tag or preset.get("tag", "")
+    if args.preset in ("ci", "regression", "regression-safety"):
         args.check = True
     try:
         if not args.worlds and not args.world_file and not args.report_only:
@@ -624,6 +645,10 @@ def main(argv):
         if args.expect_goals:
             problems += [f"{r['run_id']}: goal not reached ({describe(r)})" for r in results
                          if r["spec"]["controller"] == "goal" and not goal_of(r)[0]]
+        if args.expect_no_static_collisions:
+            problems += [f"{r['run_id']}: {r['metrics']['static_collisions']} static collisions"
+                         for r in results
+                         if (r.get("metrics") or {}).get("static_collisions", 0) > 0]
         for p in problems:
             print(f"check: {p}", file=sys.stderr)
         if problems:

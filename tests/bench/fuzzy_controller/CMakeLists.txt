@@ -1,5 +1,6 @@
 # What the fuzzy controller costs.
 #   fuzzy_controller_bench           Google Benchmark: engine inference per step, a whole core step,
+#                                    a --plan-route replan, a --turn-clearance check,
 #                                    and SonarScan received -> WheelCommand written through DDS
 #                                    against a live fuzzy-controller process (p50/p99 counters)
 #   fuzzy_controller_bench --smoke   the short run CTest does (label bench)

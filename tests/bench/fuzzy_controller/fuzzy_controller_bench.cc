@@ -21,6 +21,8 @@
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
 #include "services/fuzzy_controller/controller_core.h"
+#include "services/fuzzy_controller/route_planner.h"
+#include "services/fuzzy_controller/turn_clearance.h"
 #include "tests/support/child_process.h"
 #include "tests/support/percentile.h"
 #include "tests/support/test_environment.h"
@@ -74,6 +76,43 @@ void BM_ControllerCoreStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ControllerCoreStep)->Unit(benchmark::kMicrosecond);
+
+// One replan of --plan-route: A* over an 8 m way with a wall across it and a gap to find.
+void BM_RoutePlan(benchmark::State& state) {
+  SonarMap map;
+  for (double y = -6; y <= 6; y += 0.05) {
+    if (y > 2 && y < 3) continue;  // the gap
+    int ix, iy;
+    if (map.cell_of(4, y, ix, iy)) map.set_log_odds(ix, iy, 3);
+  }
+  int expanded = 0;
+  for (auto _ : state) {
+    const Route r = plan_route(map, {0, 0}, {8, 0});
+    expanded = r.expanded;
+    benchmark::DoNotOptimize(r.length_m);
+  }
+  state.counters["cells_expanded"] = expanded;
+}
+BENCHMARK(BM_RoutePlan)->Unit(benchmark::kMicrosecond);
+
+// One --turn-clearance check: sixteen sonars, six of them with near echoes.
+void BM_TurnClearancePlan(benchmark::State& state) {
+  SonarSnapshot scan;
+  scan.max_range_m = 5;
+  scan.beam_width_rad = 30 * M_PI / 180;
+  for (int s = 0; s < 16; ++s) {
+    const double heading = (s < 8 ? 90 - s * 25.7 : -90 - (s - 8) * 25.7) * M_PI / 180;
+    const double range = s % 3 == 0 ? 0.3 : 2.0;
+    scan.readings.push_back(
+        {s, range, true, 0.05, 0.2 * std::cos(heading), 0.2 * std::sin(heading), heading});
+  }
+  const TurnClearance tc;
+  for (auto _ : state) {
+    const TurnPlan p = tc.plan(scan, +1);
+    benchmark::DoNotOptimize(p.direction);
+  }
+}
+BENCHMARK(BM_TurnClearancePlan)->Unit(benchmark::kMicrosecond);
 
 void BM_ScanToCommandThroughDds(benchmark::State& state) {
   const std::string robot = "fuzzy-bench";

@@ -33,3 +33,19 @@ set_tests_properties(avoid_regression PROPERTIES
   LABELS "integration;experiments"
   TIMEOUT 300
   ENVIRONMENT "PMESH_BIN_DIR=${PROJECT_BINARY_DIR}/bin;PMESH_BUILD_DIR=${PROJECT_BINARY_DIR}")
+
+# The regression-safety preset: the published controller with --turn-clearance --back-off in each
+# scene kept under presets/avoid-regression/safety/, where it collided without them; --check with
+# no static collision.
+get_property(_domain GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN)
+math(EXPR _next "${_domain} + 1")
+set_property(GLOBAL PROPERTY PMESH_NEXT_TEST_DOMAIN ${_next})
+add_test(NAME avoid_regression_safety
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/deploy/experiments/run_experiment.py
+                 avoid --preset regression-safety --fresh
+                 --out ${PROJECT_BINARY_DIR}/tests/avoid_regression_safety
+                 --domains ${_domain}-${_domain})
+set_tests_properties(avoid_regression_safety PROPERTIES
+  LABELS "integration;experiments"
+  TIMEOUT 300
+  ENVIRONMENT "PMESH_BIN_DIR=${PROJECT_BINARY_DIR}/bin;PMESH_BUILD_DIR=${PROJECT_BINARY_DIR}")

@@ -312,5 +312,20 @@ TEST(FuzzyControllerDds, BoundarySettingsWithoutTheirModeAreRefused) {
   EXPECT_NE(no_goal.err.find("needs --goal"), std::string::npos) << no_goal.err;
 }
 
+TEST(FuzzyControllerDds, RouteSettingsWithoutTheirModeAreRefused) {
+  const std::string fc = testing::program("fuzzy-controller");
+  const auto tuning =
+      testing::run_program({fc, "--route-lookahead", "1", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(tuning.exit_code, 2);
+  EXPECT_NE(tuning.err.find("need --plan-route"), std::string::npos) << tuning.err;
+  const auto no_goal = testing::run_program({fc, "--plan-route", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(no_goal.exit_code, 2);
+  EXPECT_NE(no_goal.err.find("needs --goal"), std::string::npos) << no_goal.err;
+  const auto both =
+      testing::run_program({fc, "--plan-route", "--boundary-follow", "--goal", "2,0"}, 30s);
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("exclude each other"), std::string::npos) << both.err;
+}
+
 }  // namespace
 }  // namespace pmesh

@@ -35,9 +35,32 @@ TEST(TurnClearance, ABoxBesideTheFrontLeftForbidsTheLeftTurn) {
   ASSERT_EQ(points.size(), 3u);
   EXPECT_LT(tc.free_angle(points, +1), tc.config().check_angle_rad);
   EXPECT_GE(tc.free_angle(points, -1), tc.config().check_angle_rad);
-  const TurnPlan p = tc.plan(ring(front, kClear), +1);
+  ASSERT_TRUE(tc.first_blocker(points, +1));
+  EXPECT_GT(tc.first_blocker(points, +1)->x, 0);  // ahead of the centre
+  // The left turn is wanted: back off first (the rear is clear), so the turn is freed ...
+  EXPECT_EQ(tc.plan(ring(front, kClear), +1).action, TurnPlan::Action::Reverse);
+  // ... and with the rear blocked, turn right instead.
+  std::array<double, 8> rear = kClear;
+  rear[3] = 0.2;  // sonar 11, straight behind
+  const TurnPlan p = tc.plan(ring(front, rear), +1);
   EXPECT_EQ(p.action, TurnPlan::Action::Turn);
   EXPECT_EQ(p.direction, -1);
+  // The right turn is clear as it is.
+  EXPECT_EQ(tc.plan(ring(front, kClear), -1).direction, -1);
+}
+
+TEST(TurnClearance, ABoxBesideTheRearLeftIsLeftBehindByMovingForward) {
+  // Sonar 15 (the rear left, 90 degrees) sees something 0.17 m away: a right turn swings the
+  // rear-left corner into it. With room ahead the robot moves forward first.
+  std::array<double, 8> rear = kClear;
+  rear[7] = 0.17;
+  const TurnClearance tc;
+  EXPECT_EQ(tc.plan(ring(kClear, rear), -1).action, TurnPlan::Action::Forward);
+  std::array<double, 8> front = kClear;
+  front[3] = front[4] = 0.4;  // no room ahead: turn left instead
+  const TurnPlan p = tc.plan(ring(front, rear), -1);
+  EXPECT_EQ(p.action, TurnPlan::Action::Turn);
+  EXPECT_EQ(p.direction, +1);
 }
 
 TEST(TurnClearance, AWallAlongTheSideAndAheadBacksOffOrStandsWhenTheRearIsBlocked) {
@@ -69,8 +92,8 @@ TEST(TurnClearance, RearClearNeedsFreshRearReadings) {
 
 // The core: the front blocked, the sides alike, the right forward sonars more open (so the turn
 // hold turns right), and the rear left (sonar 15) near the body.
-SonarSnapshot blocked_with_rear_left_near() {
-  std::array<double, 8> front = {2, 2, 0.45, 0.45, 0.6, 0.6, 2, 2};
+SonarSnapshot blocked_with_rear_left_near(double left_forward_m) {
+  std::array<double, 8> front = {2, 2, left_forward_m, left_forward_m, 0.8, 0.8, 2, 2};
   std::array<double, 8> rear = kClear;
   rear[7] = 0.17;
   return ring(front, rear);
@@ -80,20 +103,28 @@ double turn(const Decision& d) {
   return d.right_mps - d.left_mps;
 }  // > 0: left
 
-TEST(TurnClearanceCore, TheHeldTurnGoesTheOtherWayWhenItWouldSwingACornerIntoAnEcho) {
-  const SonarSnapshot s = blocked_with_rear_left_near();
+TEST(TurnClearanceCore, ATurnThatWouldSwingACornerIntoAnEchoIsFreedFirstOrGoesTheOtherWay) {
+  const SonarSnapshot roomy = blocked_with_rear_left_near(0.5);
   ControllerCore plain(FuzzyEngine::from_file(PMESH_FUZZY_DEFAULT_RULES));
-  const Decision without = plain.step(s, std::nullopt, testing::kNow);
+  const Decision without = plain.step(roomy, std::nullopt, testing::kNow);
   ASSERT_LT(turn(without), 0) << without.reason;  // the premise: the turn hold turns right
 
   ControllerConfig config;
   config.turn_clearance = TurnClearanceConfig{};
   ControllerCore guarded(FuzzyEngine::from_file(PMESH_FUZZY_DEFAULT_RULES), config);
-  const Decision with = guarded.step(s, std::nullopt, testing::kNow);
+  const Decision forward = guarded.step(roomy, std::nullopt, testing::kNow);
+  EXPECT_GT(forward.left_mps, 0) << forward.reason;
+  EXPECT_DOUBLE_EQ(forward.left_mps, forward.right_mps);
+  EXPECT_NE(forward.reason.find("moving forward first"), std::string::npos) << forward.reason;
+
+  // No room ahead (under 0.45 m on the forward sonars): the turn goes left, and stays left while
+  // the blockage lasts (the turn hold took the new direction).
+  ControllerCore tight(FuzzyEngine::from_file(PMESH_FUZZY_DEFAULT_RULES), config);
+  const SonarSnapshot cramped = blocked_with_rear_left_near(0.4);
+  const Decision with = tight.step(cramped, std::nullopt, testing::kNow);
   EXPECT_GT(turn(with), 0) << with.reason;
   EXPECT_NE(with.reason.find("swing a corner"), std::string::npos) << with.reason;
-  // And it stays that way while the blockage lasts (the turn hold took the new direction).
-  const Decision next = guarded.step(s, std::nullopt, testing::kNow + 100'000'000);
+  const Decision next = tight.step(cramped, std::nullopt, testing::kNow + 100'000'000);
   EXPECT_GT(turn(next), 0) << next.reason;
 }
 
