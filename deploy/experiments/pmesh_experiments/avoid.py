@@ -76,6 +76,7 @@ COLUMNS = [
     ("time_to_goal", "s", lambda r: goal_of(r)[1]),
     ("final_goal_distance", "m", lambda r: r["metrics"]["final_goal_distance_m"]),
     ("route_width", "m", lambda r: r.get("route_width_m")),
+    ("odometry_error_end", "m", lambda r: r.get("odometry_error_end_m")),
     ("real_time_factor", "", lambda r: r.get("real_time_factor")),
     ("wall", "s", lambda r: r.get("wall_s")),
 ]
@@ -290,6 +291,52 @@ def add_contact_context(results):
                  static_collisions_turning=turning)
 
 
+def add_odometry_error(results):
+    """odometry_error_end_m: how far the robot's odometry ended from its true position (the
+    trajectory's last sample; both in the world frame). Goal mode steers by odometry, so this is
+    how far off it was aiming by the end of the run."""
+    for r in results:
+        if r["status"] != "ok" or "odometry_error_end_m" in r:
+            continue
+        path = Path(r.get("run_dir", "")) / "trajectory.csv"
+        last = None
+        if path.exists():
+            with path.open() as f:
+                for row in csv.DictReader(f):
+                    last = row
+        r["odometry_error_end_m"] = None if last is None else round(math.hypot(
+            float(last["x_m"]) - float(last["odom_x_m"]),
+            float(last["y_m"]) - float(last["odom_y_m"])), 3)
+
+
+def goals_missed_by_odometry(results):
+    """Per goal controller: goal runs missed, by the odometry's error at the end, and how many
+    of those with 0.3 m or more also had a walker's contact."""
+    rows = []
+    for ctl in sorted({label_of(r) for r in results if r["spec"]["controller"] == "goal"}):
+        missed = [r for r in results if label_of(r) == ctl and r["status"] == "ok"
+                  and not goal_of(r)[0] and r.get("odometry_error_end_m") is not None]
+        if not missed:
+            continue
+        off = [r for r in missed if r["odometry_error_end_m"] >= 0.3]
+        rows.append({"controller": ctl, "missed": len(missed),
+                     "under_0_3": len(missed) - len(off),
+                     "from_0_3_to_1": sum(1 for r in off if r["odometry_error_end_m"] < 1),
+                     "from_1": sum(1 for r in off if r["odometry_error_end_m"] >= 1),
+                     "off_with_walker": sum(1 for r in off
+                                            if r["metrics"]["moving_collisions"] > 0)})
+    return rows
+
+
+def odometry_markdown(rows):
+    lines = ["| controller | goals missed | odometry off < 0.3 m at the end | 0.3 - 1 m | 1 m "
+             "or more | of those 0.3 m or more: a walker's contact |", "|---|---|---|---|---|---|"]
+    for g in rows:
+        lines.append(f"| {g['controller']} | {g['missed']} | {g['under_0_3']} | "
+                     f"{g['from_0_3_to_1']} | {g['from_1']} | {g['off_with_walker']} |")
+    return "\n".join(lines)
+
+
 def contacts_markdown(rows):
     lines = ["| kind | controller | static collisions | after a walker's contact | turning in place, "
              "no walker before | other | moving collisions | robot driving at the contact |",
@@ -464,8 +511,10 @@ def write_outputs(out, results, log=print):
     failed = [{"run_id": r["run_id"], "cause": r.get("cause", "")} for r in results
               if r["status"] != "ok"]
     by_width = goals_by_route_width(results)
+    by_odometry = goals_missed_by_odometry(results)
     (out / "summary.json").write_text(json.dumps({"groups": rows, "failed": failed,
                                                   "goals_by_route_width": by_width,
+                                                  "goals_missed_by_odometry": by_odometry,
                                                   "runs": len(results)}, indent=1) + "\n")
     made = plots(out, rows)
     # The worst runs of each controller (six in all when there is one controller).
@@ -486,6 +535,13 @@ def write_outputs(out, results, log=print):
         md += ["## Goals reached by the width of the widest route", "",
                "The roomiest way from start to goal, at its narrowest place (static obstacles "
                "only; the robot is 0.50 m wide).", "", goals_markdown(by_width), ""]
+    if by_odometry:
+        md += ["## Goals missed, by where the odometry ended", "",
+               "Goal mode steers by odometry, so the odometry's error at the end of a missed "
+               "goal's run says how far off it was aiming by then (a walker's shove, wheel slip "
+               "in skid-steer turns). A run that wanders longer drifts more: the error shows how "
+               "much dead reckoning could be to blame, not that it was.", "",
+               odometry_markdown(by_odometry), ""]
     if failed:
         md += ["## Failed runs", ""] + [f"- `{f['run_id']}`: {f['cause']}" for f in failed] + [""]
     if made:
@@ -636,6 +692,7 @@ def main(argv):
                                log=lambda s: print(s, flush=True))
         add_route_widths(tree, results)
         add_contact_context(results)
+        add_odometry_error(results)
         write_outputs(out, results)
     except (ValueError, RuntimeError, OSError) as e:
         print(f"experiment avoid: {e}", file=sys.stderr)

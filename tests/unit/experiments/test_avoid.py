@@ -45,6 +45,32 @@ class AvoidPlan(unittest.TestCase):
             p.write_text("name: x\nstart: {x: 0.7, y: 0, theta_deg: 45}\ngoal: {x: 11.3, y: -1}\n")
             self.assertEqual(avoid_run.read_world_header(p), ([0.7, 0.0, 45.0], [11.3, -1.0]))
 
+    def test_kept_worlds_generated_or_drawn_by_hand(self):
+        with tempfile.TemporaryDirectory() as d:
+            gen = Path(d, "g.yaml")
+            gen.write_text("# by the generator\nname: office_7\ngenerated: {kind: office, seed: 7}\n")
+            self.assertEqual(avoid.kept_world(gen), ("office", 7))
+            hand = Path(d, "h.yaml")
+            hand.write_text("# drawn by hand\nname: turn_beside_box\nstart: {x: 0, y: 0}\n")
+            self.assertEqual(avoid.kept_world(hand), ("turn_beside_box", 0))
+            nameless = Path(d, "n.yaml")
+            nameless.write_text("start: {x: 0, y: 0}\n")
+            with self.assertRaisesRegex(ValueError, "n.yaml: neither a generated world"):
+                avoid.kept_world(nameless)
+
+    def test_a_world_drawn_by_hand_needs_no_goal(self):
+        self.assertEqual(avoid.consistency_problems([result("turn_beside_box", has_goal=False)]),
+                         [])
+        self.assertEqual(len(avoid.consistency_problems([result("room", has_goal=False)])), 1)
+
+    def test_regression_safety_preset(self):
+        p = avoid.PRESETS["regression-safety"]
+        self.assertTrue(p["world_files"], "no kept scene in presets/avoid-regression/safety/")
+        self.assertIn("--turn-clearance", p["controller_flags"])
+        self.assertTrue(p["expect_no_static"])
+        # The goal controller's regression preset does not pick up the safety scenes.
+        self.assertFalse([w for w in avoid.PRESETS["regression"]["world_files"] if "safety" in w])
+
     def test_profile_published_sonar_only(self):
         spec = avoid_run.AvoidSpec(run_id="r", world="/w/c.yaml", duration_s=30, speed=2).validate()
         text = avoid_run.make_profile(spec, "/run", 19195)
@@ -140,6 +166,29 @@ class AvoidSummary(unittest.TestCase):
             self.assertTrue((out / rel).exists())
             with self.assertRaises(ValueError):
                 avoid.merge_results([d / "nothing"], out)
+
+    def test_goals_missed_by_where_the_odometry_ended(self):
+        with tempfile.TemporaryDirectory() as d:
+            rs = []
+            for i, (odom_x, moving, reached) in enumerate(
+                    [(5.0, 0, False), (5.5, 0, False), (6.5, 2, False), (5.0, 0, True)]):
+                run = Path(d, f"r{i}")
+                run.mkdir()
+                (run / "trajectory.csv").write_text(
+                    "t_s,x_m,y_m,theta_rad,odom_x_m,odom_y_m,odom_theta_rad,speed_mps,"
+                    "clearance_m,static_collisions,moving_collisions,front_distance_m\n"
+                    f"0,0.7,0,0,0.7,0,0,0,0.4,0,0,-1\n60,5.0,0,0,{odom_x},0,0,0.2,0.4,0,{moving},-1\n")
+                r = result("office", "goal", moving_collisions=moving, goal_reached=reached,
+                           time_to_goal_s=40.0 if reached else -1.0)
+                r["run_id"], r["run_dir"] = f"office-{i}-goal", str(run)
+                rs.append(r)
+            avoid.add_odometry_error(rs)
+            self.assertEqual([r["odometry_error_end_m"] for r in rs], [0.0, 0.5, 1.5, 0.0])
+            self.assertEqual(avoid.goals_missed_by_odometry(rs), [
+                {"controller": "goal", "missed": 3, "under_0_3": 1, "from_0_3_to_1": 1,
+                 "from_1": 1, "off_with_walker": 1}])
+            self.assertIn("| goal | 3 | 1 | 1 | 1 | 1 |",
+                          avoid.odometry_markdown(avoid.goals_missed_by_odometry(rs)))
 
     def test_moving_contacts_while_driving(self):
         with tempfile.TemporaryDirectory() as d:
