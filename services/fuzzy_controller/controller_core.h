@@ -16,6 +16,11 @@
 //     base's symmetry, its answer for the mirrored situation), and a stalled output (neither
 //     driving on nor turning) becomes a turn in place at turn_mps.
 // The rule base alone decides whenever the front is open.
+//
+// Options, all off by default (the published controller has none): goal mode's boundary
+// following (BoundaryFollower) or planned route (RouteGuide), which only change the rule base's
+// goal_bearing input; the turn clearance (TurnClearance), which checks every tight turn against
+// the whole sonar ring last; backing off from an emergency stop with the rear clear.
 #pragma once
 
 #include <optional>
