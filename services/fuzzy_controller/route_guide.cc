@@ -1,7 +1,7 @@
 #include "services/fuzzy_controller/route_guide.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 namespace pmesh::fuzzy {
