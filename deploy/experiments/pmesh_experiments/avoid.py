@@ -77,6 +77,7 @@ COLUMNS = [
     ("final_goal_distance", "m", lambda r: r["metrics"]["final_goal_distance_m"]),
     ("route_width", "m", lambda r: r.get("route_width_m")),
     ("odometry_error_end", "m", lambda r: r.get("odometry_error_end_m")),
+    ("odometry_goal_distance_end", "m", lambda r: r.get("odometry_goal_distance_end_m")),
     ("real_time_factor", "", lambda r: r.get("real_time_factor")),
     ("wall", "s", lambda r: r.get("wall_s")),
 ]
@@ -294,9 +295,11 @@ def add_contact_context(results):
 def add_odometry_error(results):
     """odometry_error_end_m: how far the robot's odometry ended from its true position (the
     trajectory's last sample; both in the world frame). Goal mode steers by odometry, so this is
-    how far off it was aiming by the end of the run."""
+    how far off it was aiming by the end of the run. odometry_goal_distance_end_m: how far the
+    goal was by odometry then (goal runs): within ODOMETRY_AT_GOAL_M the controller had reached
+    its goal by its own reckoning and stopped."""
     for r in results:
-        if r["status"] != "ok" or "odometry_error_end_m" in r:
+        if r["status"] != "ok" or "odometry_goal_distance_end_m" in r:
             continue
         path = Path(r.get("run_dir", "")) / "trajectory.csv"
         last = None
@@ -304,9 +307,20 @@ def add_odometry_error(results):
             with path.open() as f:
                 for row in csv.DictReader(f):
                     last = row
-        r["odometry_error_end_m"] = None if last is None else round(math.hypot(
-            float(last["x_m"]) - float(last["odom_x_m"]),
-            float(last["y_m"]) - float(last["odom_y_m"])), 3)
+        if last is None:
+            r.update(odometry_error_end_m=None, odometry_goal_distance_end_m=None)
+            continue
+        ox, oy = float(last["odom_x_m"]), float(last["odom_y_m"])
+        r["odometry_error_end_m"] = round(
+            math.hypot(float(last["x_m"]) - ox, float(last["y_m"]) - oy), 3)
+        goal = r["spec"].get("goal") or []
+        r["odometry_goal_distance_end_m"] = round(
+            math.hypot(goal[0] - ox, goal[1] - oy), 3) if len(goal) == 2 else None
+
+
+# The controller aims for 0.15 m (the runner's --goal-radius); within this of the goal by
+# odometry at the end, it had stopped there.
+ODOMETRY_AT_GOAL_M = 0.2
 
 
 def goals_missed_by_odometry(results):
@@ -320,6 +334,10 @@ def goals_missed_by_odometry(results):
             continue
         off = [r for r in missed if r["odometry_error_end_m"] >= 0.3]
         rows.append({"controller": ctl, "missed": len(missed),
+                     "stopped_at_odometry_goal": sum(
+                         1 for r in missed
+                         if (r.get("odometry_goal_distance_end_m") or math.inf)
+                         <= ODOMETRY_AT_GOAL_M),
                      "under_0_3": len(missed) - len(off),
                      "from_0_3_to_1": sum(1 for r in off if r["odometry_error_end_m"] < 1),
                      "from_1": sum(1 for r in off if r["odometry_error_end_m"] >= 1),
@@ -330,10 +348,12 @@ def goals_missed_by_odometry(results):
 
 def odometry_markdown(rows):
     lines = ["| controller | goals missed | odometry off < 0.3 m at the end | 0.3 - 1 m | 1 m "
-             "or more | of those 0.3 m or more: a walker's contact |", "|---|---|---|---|---|---|"]
+             "or more | of those 0.3 m or more: a walker's contact | stopped at the goal by "
+             "odometry |", "|---|---|---|---|---|---|---|"]
     for g in rows:
         lines.append(f"| {g['controller']} | {g['missed']} | {g['under_0_3']} | "
-                     f"{g['from_0_3_to_1']} | {g['from_1']} | {g['off_with_walker']} |")
+                     f"{g['from_0_3_to_1']} | {g['from_1']} | {g['off_with_walker']} | "
+                     f"{g['stopped_at_odometry_goal']} |")
     return "\n".join(lines)
 
 
@@ -540,7 +560,9 @@ def write_outputs(out, results, log=print):
                "Goal mode steers by odometry, so the odometry's error at the end of a missed "
                "goal's run says how far off it was aiming by then (a walker's shove, wheel slip "
                "in skid-steer turns). A run that wanders longer drifts more: the error shows how "
-               "much dead reckoning could be to blame, not that it was.", "",
+               "much dead reckoning could be to blame, not that it was. The last column counts "
+               "the runs that ended within 0.2 m of the goal by odometry: the controller had "
+               "reached it by its own reckoning and stopped, the truth more than 0.3 m away.", "",
                odometry_markdown(by_odometry), ""]
     if failed:
         md += ["## Failed runs", ""] + [f"- `{f['run_id']}`: {f['cause']}" for f in failed] + [""]

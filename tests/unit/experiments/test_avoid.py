@@ -180,14 +180,17 @@ class AvoidSummary(unittest.TestCase):
                     f"0,0.7,0,0,0.7,0,0,0,0.4,0,0,-1\n60,5.0,0,0,{odom_x},0,0,0.2,0.4,0,{moving},-1\n")
                 r = result("office", "goal", moving_collisions=moving, goal_reached=reached,
                            time_to_goal_s=40.0 if reached else -1.0)
+                r["spec"]["goal"] = [5.5, 0.1]
                 r["run_id"], r["run_dir"] = f"office-{i}-goal", str(run)
                 rs.append(r)
             avoid.add_odometry_error(rs)
             self.assertEqual([r["odometry_error_end_m"] for r in rs], [0.0, 0.5, 1.5, 0.0])
+            # Run 1's odometry ended 0.1 m from the goal: it had stopped there by its reckoning.
+            self.assertEqual(rs[1]["odometry_goal_distance_end_m"], 0.1)
             self.assertEqual(avoid.goals_missed_by_odometry(rs), [
-                {"controller": "goal", "missed": 3, "under_0_3": 1, "from_0_3_to_1": 1,
-                 "from_1": 1, "off_with_walker": 1}])
-            self.assertIn("| goal | 3 | 1 | 1 | 1 | 1 |",
+                {"controller": "goal", "missed": 3, "stopped_at_odometry_goal": 1,
+                 "under_0_3": 1, "from_0_3_to_1": 1, "from_1": 1, "off_with_walker": 1}])
+            self.assertIn("| goal | 3 | 1 | 1 | 1 | 1 | 1 |",
                           avoid.odometry_markdown(avoid.goals_missed_by_odometry(rs)))
 
     def test_moving_contacts_while_driving(self):
