@@ -255,67 +255,75 @@ DRIVING_MPS = 0.05  # the robot's speed above which a contact found it driving, 
 TURNING_RAD_S = 0.2  # a turn rate above this with the robot not driving: turning in place
 
 
-def add_contact_context(results):
-    """What each run's contacts began in, from its trajectory (the sample where a count rose):
-    moving_collisions_driving (the robot driving: maybe avoidable; standing: the walker's doing),
-    static_collisions_after_push (after the run's first moving contact: the walker may have
-    shoved the robot and turned its odometry) and static_collisions_turning (the rest, the robot
-    turning in place: a corner swung into something)."""
+def add_trajectory_figures(results):
+    """What each ok run's trajectory adds to its result, the file read once for both: the
+    contact context (contact_context) and the odometry at the end (odometry_at_end). Figures a
+    result already has (merged from an earlier report) are kept."""
     for r in results:
-        if r["status"] != "ok" or "static_collisions_turning" in r:
+        if r["status"] != "ok":
+            continue
+        need_contacts = "static_collisions_turning" not in r
+        need_odometry = "odometry_goal_distance_end_m" not in r
+        if not (need_contacts or need_odometry):
             continue
         path = Path(r.get("run_dir", "")) / "trajectory.csv"
-        if not path.exists():
-            r.update(moving_collisions_driving=None, static_collisions_after_push=None,
-                     static_collisions_turning=None)
-            continue
-        driving = after_push = turning = 0
-        moving = static = 0
-        recent = []  # (t, theta) of the last samples, for the turn rate
-        with path.open() as f:
-            for row in csv.DictReader(f):
-                t, v = float(row["t_s"]), abs(float(row["speed_mps"]))
-                recent = (recent + [(t, float(row.get("theta_rad", 0) or 0))])[-5:]
-                n_moving, n_static = int(row["moving_collisions"]), int(row["static_collisions"])
-                if n_moving > moving and v > DRIVING_MPS:
-                    driving += n_moving - moving
-                if n_static > static:
-                    dt = recent[-1][0] - recent[0][0]
-                    rate = abs(math.remainder(recent[-1][1] - recent[0][1], 2 * math.pi)) / dt \
-                        if dt > 0 else 0.0
-                    if moving > 0:
-                        after_push += n_static - static
-                    elif v <= DRIVING_MPS * 1.6 and rate > TURNING_RAD_S:
-                        turning += n_static - static
-                moving, static = max(moving, n_moving), max(static, n_static)
-        r.update(moving_collisions_driving=driving, static_collisions_after_push=after_push,
-                 static_collisions_turning=turning)
+        rows = None
+        if path.exists():
+            with path.open() as f:
+                rows = list(csv.DictReader(f))
+        if need_contacts:
+            r.update(contact_context(rows))
+        if need_odometry:
+            r.update(odometry_at_end(rows, r["spec"].get("goal")))
 
 
-def add_odometry_error(results):
+def contact_context(rows):
+    """What a run's contacts began in, from its trajectory rows (None: no trajectory), at the
+    sample where a count rose: moving_collisions_driving (the robot driving: maybe avoidable;
+    standing: the walker's doing), static_collisions_after_push (after the run's first moving
+    contact: the walker may have shoved the robot and turned its odometry) and
+    static_collisions_turning (the rest, the robot turning in place: a corner swung into
+    something)."""
+    if rows is None:
+        return dict(moving_collisions_driving=None, static_collisions_after_push=None,
+                    static_collisions_turning=None)
+    driving = after_push = turning = 0
+    moving = static = 0
+    recent = []  # (t, theta) of the last samples, for the turn rate
+    for row in rows:
+        t, v = float(row["t_s"]), abs(float(row["speed_mps"]))
+        recent = (recent + [(t, float(row.get("theta_rad", 0) or 0))])[-5:]
+        n_moving, n_static = int(row["moving_collisions"]), int(row["static_collisions"])
+        if n_moving > moving and v > DRIVING_MPS:
+            driving += n_moving - moving
+        if n_static > static:
+            dt = recent[-1][0] - recent[0][0]
+            rate = abs(math.remainder(recent[-1][1] - recent[0][1], 2 * math.pi)) / dt \
+                if dt > 0 else 0.0
+            if moving > 0:
+                after_push += n_static - static
+            elif v <= DRIVING_MPS * 1.6 and rate > TURNING_RAD_S:
+                turning += n_static - static
+        moving, static = max(moving, n_moving), max(static, n_static)
+    return dict(moving_collisions_driving=driving, static_collisions_after_push=after_push,
+                static_collisions_turning=turning)
+
+
+def odometry_at_end(rows, goal):
     """odometry_error_end_m: how far the robot's odometry ended from its true position (the
     trajectory's last sample; both in the world frame). Goal mode steers by odometry, so this is
     how far off it was aiming by the end of the run. odometry_goal_distance_end_m: how far the
     goal was by odometry then (goal runs): within ODOMETRY_AT_GOAL_M the controller had reached
-    its goal by its own reckoning and stopped."""
-    for r in results:
-        if r["status"] != "ok" or "odometry_goal_distance_end_m" in r:
-            continue
-        path = Path(r.get("run_dir", "")) / "trajectory.csv"
-        last = None
-        if path.exists():
-            with path.open() as f:
-                for row in csv.DictReader(f):
-                    last = row
-        if last is None:
-            r.update(odometry_error_end_m=None, odometry_goal_distance_end_m=None)
-            continue
-        ox, oy = float(last["odom_x_m"]), float(last["odom_y_m"])
-        r["odometry_error_end_m"] = round(
-            math.hypot(float(last["x_m"]) - ox, float(last["y_m"]) - oy), 3)
-        goal = r["spec"].get("goal") or []
-        r["odometry_goal_distance_end_m"] = round(
-            math.hypot(goal[0] - ox, goal[1] - oy), 3) if len(goal) == 2 else None
+    its goal by its own reckoning and stopped. None without a trajectory with odometry."""
+    last = rows[-1] if rows else None
+    if last is None or "odom_x_m" not in last:
+        return dict(odometry_error_end_m=None, odometry_goal_distance_end_m=None)
+    ox, oy = float(last["odom_x_m"]), float(last["odom_y_m"])
+    goal = goal or []
+    return dict(
+        odometry_error_end_m=round(math.hypot(float(last["x_m"]) - ox, float(last["y_m"]) - oy), 3),
+        odometry_goal_distance_end_m=round(math.hypot(goal[0] - ox, goal[1] - oy), 3)
+        if len(goal) == 2 else None)
 
 
 # The controller aims for 0.15 m (the runner's --goal-radius); within this of the goal by
@@ -713,8 +721,7 @@ def main(argv):
             results = run_plan(specs, out, tree, args.resume, domains,
                                log=lambda s: print(s, flush=True))
         add_route_widths(tree, results)
-        add_contact_context(results)
-        add_odometry_error(results)
+        add_trajectory_figures(results)
         write_outputs(out, results)
     except (ValueError, RuntimeError, OSError) as e:
         print(f"experiment avoid: {e}", file=sys.stderr)

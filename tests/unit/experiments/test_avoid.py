@@ -183,7 +183,7 @@ class AvoidSummary(unittest.TestCase):
                 r["spec"]["goal"] = [5.5, 0.1]
                 r["run_id"], r["run_dir"] = f"office-{i}-goal", str(run)
                 rs.append(r)
-            avoid.add_odometry_error(rs)
+            avoid.add_trajectory_figures(rs)
             self.assertEqual([r["odometry_error_end_m"] for r in rs], [0.0, 0.5, 1.5, 0.0])
             # Run 1's odometry ended 0.1 m from the goal: it had stopped there by its reckoning.
             self.assertEqual(rs[1]["odometry_goal_distance_end_m"], 0.1)
@@ -208,7 +208,7 @@ class AvoidSummary(unittest.TestCase):
                 r = result("office", "published", static_collisions=1)
                 r["run_dir"] = str(run / name)
                 rs.append(r)
-            avoid.add_contact_context(rs)
+            avoid.add_trajectory_figures(rs)
             self.assertEqual((rs[0]["static_collisions_turning"],
                               rs[0]["static_collisions_after_push"]), (1, 0))
             self.assertEqual((rs[1]["moving_collisions_driving"],
