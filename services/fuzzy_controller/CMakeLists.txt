@@ -1,7 +1,7 @@
 # fuzzy-controller: the fuzzy obstacle-avoidance controller (issue 5).
 #   pmesh_fuzzy_core     the DDS-free core: FuzzyEngine, InputFusion, SafetyPolicy, ScanWatchdog,
 #                        GoalTracker, BoundaryFollower, SonarMap, plan_route,
-#                        RouteGuide, TurnClearance, ControllerCore
+#                        RouteGuide, RouteFollower, TurnClearance, ControllerCore
 #   pmesh_fuzzy_service  the thin DDS adapter around the core
 #   fuzzy-controller     the program (the service, or --eval without DDS)
 add_library(pmesh_fuzzy_core STATIC
@@ -14,6 +14,7 @@ add_library(pmesh_fuzzy_core STATIC
   sonar_map.cc
   route_planner.cc
   route_guide.cc
+  route_follower.cc
   turn_clearance.cc
   scan_watchdog.cc
   evaluation_report.cc

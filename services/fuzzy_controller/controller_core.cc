@@ -27,6 +27,9 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
     throw std::invalid_argument("boundary following and a planned route exclude each other");
   if (config_.goal && config_.boundary) boundary_.emplace(*config_.boundary);
   if (config_.goal && config_.route) route_.emplace(*config_.route);
+  if (config_.follow_route && !config_.route)
+    throw std::invalid_argument("following the route needs a planned route");
+  if (route_ && config_.follow_route) follower_.emplace(*config_.follow_route);
   if (config_.turn_clearance || config_.back_off_from_emergency) {
     TurnClearanceConfig c = config_.turn_clearance.value_or(TurnClearanceConfig{});
     c.max_reading_age_s = config_.fusion.max_reading_age_s;
@@ -157,6 +160,7 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
   }
   d.left_mps = d.fuzzy_left_mps;
   d.right_mps = d.fuzzy_right_mps;
+  if (follow_route(d, sonar, now_ns)) return d;
   if (wait_for_clear(d, now_ns)) return d;
   apply_turn_hold(d, sonar);
   apply_turn_clearance(d, sonar);
@@ -195,6 +199,25 @@ void ControllerCore::apply_turn_clearance(Decision& d, const SonarSnapshot& sona
       d.reason += "; boxed in (no turn clear, no room to move): standing";
       return;
   }
+}
+
+bool ControllerCore::follow_route(Decision& d, const SonarSnapshot& sonar, int64_t now_ns) {
+  // A route through what the map holds for a wall is followed too: the map may have painted a
+  // doorway shut, and the path check below sees what is really ahead.
+  if (!follower_ || !d.route || !d.route->on_route) return false;
+  const FollowStep f = follower_->step(d.route->bearing_rad, d.inputs.front.value_m, sonar, now_ns);
+  if (!f.driving) {
+    d.reason += "; the rule base decides: " + f.reason;
+    return false;
+  }
+  d.left_mps = f.left_mps;
+  d.right_mps = f.right_mps;
+  d.reason += "; following the route: " + f.reason;
+  // The turn hold's and the wait's blockages end: the way ahead is clear.
+  held_turn_ = 0;
+  blocked_since_ns_ = -1;
+  apply_turn_clearance(d, sonar);
+  return true;
 }
 
 bool ControllerCore::wait_for_clear(Decision& d, int64_t now_ns) {

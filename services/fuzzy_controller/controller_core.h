@@ -19,7 +19,8 @@
 //
 // Options, all off by default (the published controller has none): goal mode's boundary
 // following (BoundaryFollower) or planned route (RouteGuide), which only change the rule base's
-// goal_bearing input; the turn clearance (TurnClearance), which checks every tight turn against
+// goal_bearing input, and driving along that route while its way is clear (RouteFollower); the
+// turn clearance (TurnClearance), which checks every tight turn against
 // the whole sonar ring last; backing off from an emergency stop with the rear clear.
 #pragma once
 
@@ -31,6 +32,7 @@
 #include "services/fuzzy_controller/fuzzy_engine.h"
 #include "services/fuzzy_controller/goal_tracker.h"
 #include "services/fuzzy_controller/input_fusion.h"
+#include "services/fuzzy_controller/route_follower.h"
 #include "services/fuzzy_controller/route_guide.h"
 #include "services/fuzzy_controller/safety_policy.h"
 #include "services/fuzzy_controller/scan_watchdog.h"
@@ -84,6 +86,10 @@ struct ControllerConfig {
   // Goal mode only, off unless given: the rule base steers for a waypoint on a route planned
   // through the sonar map (RouteGuide) instead of for the goal itself. Not with `boundary`.
   std::optional<RouteGuideConfig> route;
+  // Goal mode with `route` only, off unless given: while the way ahead is clear, drive along the
+  // route instead of handing the rule base its bearing (RouteFollower); the rule base decides
+  // whenever an echo lies in the path.
+  std::optional<RouteFollowConfig> follow_route;
   // Off unless given: before any turn in place, check with the whole sonar ring that it would not
   // swing a corner into something beside the robot (TurnClearance); if it would, turn the other
   // way, back off, or stand.
@@ -155,9 +161,11 @@ class ControllerCore {
   std::optional<GoalTracker> goal_;
   std::optional<BoundaryFollower> boundary_;  // goal mode with config_.boundary
   std::optional<RouteGuide> route_;           // goal mode with config_.route
+  std::optional<RouteFollower> follower_;     // goal mode with config_.follow_route
   std::optional<TurnClearance> turn_clearance_;
   int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
   bool wait_for_clear(Decision& d, int64_t now_ns);
+  bool follow_route(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
 
   int64_t blocked_since_ns_ = -1;  // goal-mode wait: when this blockage began; -1 none
   int held_turn_ = 0;  // the committed direction while blocked: +1 left, -1 right, 0 none

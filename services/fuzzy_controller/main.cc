@@ -172,6 +172,10 @@ int main(int argc, char** argv) {
                  "goal mode with --plan-route: the waypoint is this far along the route, m")
       ->check(checked(Range::closed(0.2, 5, "m")))
       ->capture_default_str();
+  bool follow_route = false;
+  app.add_flag("--follow-route", follow_route,
+               "goal mode with --plan-route: drive along the route while no echo lies in the "
+               "path ahead, instead of only steering the rule base by it (off by default)");
   bool turn_clearance = false;
   app.add_flag("--turn-clearance", turn_clearance,
                "check with the whole sonar ring that a turn in place would not swing a corner "
@@ -221,6 +225,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (plan_route) config.controller.route = route;
+  if (follow_route && !plan_route) {
+    std::fprintf(stderr, "fuzzy-controller: --follow-route needs --plan-route\n");
+    return 2;
+  }
+  if (follow_route) config.controller.follow_route = pmesh::fuzzy::RouteFollowConfig{};
   if (turn_clearance) config.controller.turn_clearance = pmesh::fuzzy::TurnClearanceConfig{};
   if (!goal.empty()) {
     pmesh::fuzzy::GoalConfig g;

@@ -3,6 +3,7 @@
 // and StereoObstacle samples; tests build them directly.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +26,13 @@ struct SonarSnapshot {
   double beam_width_rad = 0.0;  // full cone angle of one beam
   std::vector<SonarRange> readings;
 };
+
+// A reading that is an echo to act on: fresh (its age within max_age_s, not negative) and a
+// finite range within the sonar's.
+inline bool fresh_echo(const SonarRange& r, const SonarSnapshot& sonar, double max_age_s) {
+  return r.echo && r.range_m < sonar.max_range_m && r.age_s >= 0 && r.age_s <= max_age_s &&
+         std::isfinite(r.range_m);
+}
 
 struct StereoSnapshot {
   uint64_t seq = 0;

@@ -5,13 +5,6 @@
 
 namespace pmesh::fuzzy {
 
-namespace {
-bool fresh_echo(const SonarRange& r, const SonarSnapshot& sonar, double max_age_s) {
-  return r.echo && r.range_m < sonar.max_range_m && r.age_s >= 0 && r.age_s <= max_age_s &&
-         std::isfinite(r.range_m);
-}
-}  // namespace
-
 std::vector<TurnClearance::Point> TurnClearance::echo_points(const SonarSnapshot& sonar) const {
   std::vector<Point> points;
   const double half = sonar.beam_width_rad / 2;

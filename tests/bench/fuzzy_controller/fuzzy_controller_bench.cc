@@ -21,6 +21,7 @@
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
 #include "services/fuzzy_controller/controller_core.h"
+#include "services/fuzzy_controller/route_follower.h"
 #include "services/fuzzy_controller/route_planner.h"
 #include "services/fuzzy_controller/turn_clearance.h"
 #include "tests/support/child_process.h"
@@ -113,6 +114,26 @@ void BM_TurnClearancePlan(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_TurnClearancePlan)->Unit(benchmark::kMicrosecond);
+
+// One --follow-route step with the way clear (both path strips checked): sixteen sonars, all
+// with echoes beside the path.
+void BM_RouteFollowStep(benchmark::State& state) {
+  SonarSnapshot scan;
+  scan.max_range_m = 5;
+  scan.beam_width_rad = 30 * M_PI / 180;
+  for (int s = 0; s < 16; ++s) {
+    const double heading = (s < 8 ? 90 - s * 25.7 : -90 - (s - 8) * 25.7) * M_PI / 180;
+    scan.readings.push_back(
+        {s, 2.0, true, 0.05, 0.2 * std::cos(heading), 0.2 * std::sin(heading), heading});
+  }
+  scan.readings[3].range_m = scan.readings[4].range_m = 4.0;  // the way ahead open
+  RouteFollower follower;
+  for (auto _ : state) {
+    const FollowStep f = follower.step(0.3, 2.0, scan, 0);
+    benchmark::DoNotOptimize(f.left_mps);
+  }
+}
+BENCHMARK(BM_RouteFollowStep)->Unit(benchmark::kMicrosecond);
 
 void BM_ScanToCommandThroughDds(benchmark::State& state) {
   const std::string robot = "fuzzy-bench";

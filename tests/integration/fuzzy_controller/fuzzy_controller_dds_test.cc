@@ -325,6 +325,11 @@ TEST(FuzzyControllerDds, RouteSettingsWithoutTheirModeAreRefused) {
       testing::run_program({fc, "--plan-route", "--boundary-follow", "--goal", "2,0"}, 30s);
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_NE(both.err.find("exclude each other"), std::string::npos) << both.err;
+  const auto follow_alone =
+      testing::run_program({fc, "--follow-route", "--goal", "2,0", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(follow_alone.exit_code, 2);
+  EXPECT_NE(follow_alone.err.find("--follow-route needs --plan-route"), std::string::npos)
+      << follow_alone.err;
 }
 
 }  // namespace

@@ -1,0 +1,91 @@
+#include "services/fuzzy_controller/route_follower.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace pmesh::fuzzy {
+
+namespace {
+int64_t seconds(double s) {
+  return static_cast<int64_t>(s * 1e9);
+}
+}  // namespace
+
+int RouteFollower::blocking_sonar(const SonarSnapshot& sonar, double direction_rad) const {
+  const double half_strip = config_.half_width_m + config_.margin_m;
+  const double c = std::cos(-direction_rad), s = std::sin(-direction_rad);
+  for (const SonarRange& r : sonar.readings) {
+    if (!fresh_echo(r, sonar, config_.max_reading_age_s)) continue;
+    const double ex = r.x_m + r.range_m * std::cos(r.heading_rad);
+    const double ey = r.y_m + r.range_m * std::sin(r.heading_rad);
+    // A point inside the body itself is no obstacle (an echo off the robot's own frame), as in
+    // TurnClearance.
+    if (ex <= config_.half_length_m && std::abs(ey) <= config_.half_width_m &&
+        ex >= -config_.half_length_m)
+      continue;
+    // In the strip's own frame. It starts at the body's centre, not its front: an echo in the
+    // margin beside the front corners is in the way as much as one ahead of them.
+    const double x = c * ex - s * ey, y = s * ex + c * ey;
+    if (x > 0 && x <= config_.half_length_m + config_.check_ahead_m && std::abs(y) < half_strip)
+      return r.index;
+  }
+  return -1;
+}
+
+FollowStep RouteFollower::step(double bearing_rad, double front_m, const SonarSnapshot& sonar,
+                               int64_t now_ns) {
+  FollowStep s;
+  char why[112];
+  if (now_ns < yield_until_ns_) {
+    std::snprintf(why, sizeof why, "an echo was in the path (%.0f s)", yield_s_);
+    s.reason = why;
+    return s;
+  }
+  // Driving on, the body sweeps the strip ahead and the one towards the waypoint; turning on the
+  // spot to a waypoint aside, it will drive along the latter next (what the turn itself sweeps
+  // is the turn clearance's to check).
+  const bool on_the_spot = std::abs(bearing_rad) > config_.turn_in_place_rad;
+  int blocker = on_the_spot ? -1 : blocking_sonar(sonar, 0);
+  if (blocker < 0) blocker = blocking_sonar(sonar, bearing_rad);
+  if (blocker >= 0) {
+    // A short spell since the last yield: the two are taking turns at the same place, so the
+    // rule base gets longer (the way round is its to find).
+    const bool short_spell = driving_since_ns_ == INT64_MIN ||
+                             now_ns - driving_since_ns_ < seconds(config_.settled_spell_s);
+    yield_s_ =
+        short_spell && yield_s_ > 0 ? std::min(2 * yield_s_, config_.max_yield_s) : config_.yield_s;
+    yield_until_ns_ = now_ns + seconds(yield_s_);
+    driving_since_ns_ = INT64_MIN;
+    std::snprintf(why, sizeof why, "sonar %d echoes in the path %s", blocker,
+                  on_the_spot ? "towards the waypoint" : "ahead");
+    s.reason = why;
+    return s;
+  }
+  if (driving_since_ns_ == INT64_MIN) driving_since_ns_ = now_ns;
+  s.driving = true;
+  if (on_the_spot) {
+    // No forward motion: what the body sweeps is the turn clearance's to check.
+    const int way = bearing_rad > 0 ? +1 : -1;
+    s.left_mps = -way * config_.turn_mps;
+    s.right_mps = way * config_.turn_mps;
+    std::snprintf(why, sizeof why, "turning to the waypoint (%+.2f rad off)", bearing_rad);
+  } else {
+    const double turn = std::clamp(config_.heading_gain_mps * bearing_rad, -config_.max_turn_mps,
+                                   config_.max_turn_mps);
+    // Slower the more the waypoint lies aside (a tighter bend where the route turns) and the
+    // nearer the front (a doorway is passed slowly).
+    const double forward =
+        std::clamp(std::min(config_.cruise_mps * std::cos(bearing_rad),
+                            config_.slow_gain * (front_m - config_.stop_front_m)),
+                   0.0, config_.cruise_mps);
+    s.left_mps = forward - turn;
+    s.right_mps = forward + turn;
+    std::snprintf(why, sizeof why, "driving to the waypoint (%+.2f rad off) at %.2f m/s",
+                  bearing_rad, forward);
+  }
+  s.reason = why;
+  return s;
+}
+
+}  // namespace pmesh::fuzzy

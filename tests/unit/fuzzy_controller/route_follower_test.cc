@@ -1,0 +1,161 @@
+// RouteFollower (goal mode's --follow-route): it drives to the waypoint while no echo lies in the
+// body's path, slower as the front nears, turns on the spot to a waypoint far aside, leaves the
+// wheels to the rule base for a while when something is in the way, and lets the core take a
+// centred doorway the rule base turns away from.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <stdexcept>
+
+#include "services/fuzzy_controller/controller_core.h"
+#include "services/fuzzy_controller/route_follower.h"
+#include "test_scans.h"
+
+namespace pmesh::fuzzy {
+namespace {
+
+using testing::kNow;
+using testing::ring;
+
+constexpr std::array<double, 8> kClear = {5, 5, 5, 5, 5, 5, 5, 5};
+// Standing centred in a 0.8 m doorway's frame (0.15 m beside the body): the side sonars see the
+// frame at 0.15 m, sonars 1 and 6 at 0.31 m and 2 and 5 at 0.45 m (at their cones' outer edges);
+// the way through is open.
+constexpr std::array<double, 8> kDoorway = {0.15, 0.31, 0.45, 5, 5, 0.45, 0.31, 0.15};
+
+constexpr double kOpen = 5.0;  // the front distance with nothing ahead
+
+TEST(RouteFollower, DrivesStraightToAWaypointAheadAndTurnsOnTheSpotToOneFarAside) {
+  RouteFollower follower;
+  const FollowStep ahead = follower.step(0, kOpen, ring(kClear, kClear), kNow);
+  ASSERT_TRUE(ahead.driving) << ahead.reason;
+  EXPECT_DOUBLE_EQ(ahead.left_mps, follower.config().cruise_mps);
+  EXPECT_DOUBLE_EQ(ahead.right_mps, follower.config().cruise_mps);
+
+  const FollowStep left = follower.step(0.4, kOpen, ring(kClear, kClear), kNow);
+  ASSERT_TRUE(left.driving);
+  EXPECT_GT(left.right_mps, left.left_mps);  // bending left
+  EXPECT_GT(left.left_mps, 0);               // while driving on
+
+  const FollowStep behind = follower.step(-2.0, kOpen, ring(kClear, kClear), kNow);
+  ASSERT_TRUE(behind.driving);
+  EXPECT_GT(behind.left_mps, 0);  // turning right on the spot
+  EXPECT_DOUBLE_EQ(behind.left_mps, -behind.right_mps);
+
+  // Nearer the front, slower: 0.6 x (0.45 - 0.25) m/s in a doorway.
+  const FollowStep doorway = follower.step(0, 0.45, ring(kDoorway, kClear), kNow);
+  ASSERT_TRUE(doorway.driving) << doorway.reason;
+  EXPECT_NEAR(doorway.left_mps, 0.12, 1e-9);
+  EXPECT_NEAR(doorway.right_mps, 0.12, 1e-9);
+}
+
+TEST(RouteFollower, AnEchoInThePathHandsTheStepBackButOneBesideOrBehindDoesNot) {
+  RouteFollower follower;
+  std::array<double, 8> front = kClear;
+  front[3] = 0.4;  // its axis point 0.64 m ahead, 0.1 m left of the heading: in the path
+  EXPECT_EQ(follower.blocking_sonar(ring(front, kClear)), 3);
+  const FollowStep blocked = follower.step(0, kOpen, ring(front, kClear), kNow);
+  EXPECT_FALSE(blocked.driving);
+  EXPECT_NE(blocked.reason.find("sonar 3"), std::string::npos) << blocked.reason;
+  // The rule base keeps the wheels for yield_s, even with the path clear again.
+  const int64_t yield_ns = static_cast<int64_t>(follower.config().yield_s * 1e9);
+  EXPECT_FALSE(follower.step(0, kOpen, ring(kClear, kClear), kNow + yield_ns / 2).driving);
+  EXPECT_TRUE(follower.step(0, kOpen, ring(kClear, kClear), kNow + yield_ns).driving);
+
+  front[3] = 0.6;  // 0.84 m ahead: beyond the strip (0.26 + 0.5 m)
+  EXPECT_EQ(follower.blocking_sonar(ring(front, kClear)), -1);
+  EXPECT_EQ(follower.blocking_sonar(ring(kDoorway, kClear)), -1);  // the frame is beside the path
+  std::array<double, 8> rear = kClear;
+  rear[4] = 0.1;  // sonar 12, straight behind
+  EXPECT_EQ(follower.blocking_sonar(ring(kClear, rear)), -1);
+
+  // Sonar 5 (30 degrees right) at 0.5 m: its axis point (0.66, -0.33) is beside the path straight
+  // ahead, but in the one towards a waypoint 0.5 rad to the right.
+  front = kClear;
+  front[5] = 0.5;
+  EXPECT_EQ(follower.blocking_sonar(ring(front, kClear), 0), -1);
+  EXPECT_EQ(follower.blocking_sonar(ring(front, kClear), -0.5), 5);
+  EXPECT_EQ(follower.blocking_sonar(ring(front, kClear), +0.5), -1);
+  RouteFollower towards_it;
+  EXPECT_FALSE(towards_it.step(-0.5, kOpen, ring(front, kClear), kNow).driving);
+
+  // Only fresh echoes count.
+  front = kClear;
+  front[3] = 0.4;
+  SonarSnapshot stale = ring(front, kClear);
+  stale.readings[3].age_s = 2.0;
+  EXPECT_EQ(follower.blocking_sonar(stale), -1);
+}
+
+TEST(RouteFollower, TakingTurnsAtOnePlaceDoublesTheRuleBasesSpellAndATurnIsNotMadeIntoAnEcho) {
+  RouteFollower follower;
+  const RouteFollowConfig& c = follower.config();
+  std::array<double, 8> front = kClear;
+  front[3] = 0.4;  // in the path ahead
+  const SonarSnapshot blocked = ring(front, kClear), clear = ring(kClear, kClear);
+  auto at = [](double s) { return kNow + static_cast<int64_t>(s * 1e9); };
+  EXPECT_FALSE(follower.step(0, kOpen, blocked, at(0)).driving);  // yields 2 s
+  EXPECT_TRUE(follower.step(0, kOpen, clear, at(2.0)).driving);
+  EXPECT_FALSE(follower.step(0, kOpen, blocked, at(3.0)).driving);  // 1 s of driving: 4 s
+  EXPECT_FALSE(follower.step(0, kOpen, clear, at(6.5)).driving);
+  EXPECT_TRUE(follower.step(0, kOpen, clear, at(7.0)).driving);
+  // A settled spell (settled_spell_s of driving) starts again at yield_s.
+  EXPECT_TRUE(follower.step(0, kOpen, clear, at(7.0 + c.settled_spell_s)).driving);
+  EXPECT_FALSE(follower.step(0, kOpen, blocked, at(7.0 + c.settled_spell_s)).driving);
+  EXPECT_TRUE(follower.step(0, kOpen, clear, at(7.0 + c.settled_spell_s + c.yield_s)).driving);
+
+  // The waypoint far to the right (on the spot), with sonar 7 (the right side) echoing at 0.3 m:
+  // no turn into it. Nothing ahead matters for a turn on the spot.
+  RouteFollower turning;
+  std::array<double, 8> right_side = kClear;
+  right_side[7] = 0.3;
+  const FollowStep into = turning.step(-1.5, kOpen, ring(right_side, kClear), kNow);
+  EXPECT_FALSE(into.driving);
+  EXPECT_NE(into.reason.find("sonar 7 echoes in the path towards the waypoint"), std::string::npos)
+      << into.reason;
+  RouteFollower ahead_only;
+  EXPECT_TRUE(ahead_only.step(-1.5, kOpen, blocked, kNow).driving);
+}
+
+ControllerCore route_core(bool follow) {
+  ControllerConfig config;
+  config.goal = GoalConfig{4, 0};
+  config.route = RouteGuideConfig{};
+  if (follow) config.follow_route = RouteFollowConfig{};
+  ControllerCore core(FuzzyEngine::from_file(PMESH_FUZZY_GOAL_RULES), config);
+  core.on_odometry({kNow, 0, 0, 0});
+  return core;
+}
+
+TEST(RouteFollowerCore, TheFollowerTakesTheDoorwayTheRuleBaseTurnsAwayFrom) {
+  ControllerCore steered = route_core(false);
+  const Decision rules = steered.step(ring(kDoorway, kClear), std::nullopt, kNow);
+  ASSERT_TRUE(rules.route && rules.route->on_route) << rules.reason;
+  // The premise: with the frame near on both sides, the rule base does not drive through.
+  EXPECT_LT(rules.left_mps + rules.right_mps, 0.3) << rules.reason;
+
+  ControllerCore followed = route_core(true);
+  const Decision drive = followed.step(ring(kDoorway, kClear), std::nullopt, kNow);
+  // On through it, slowly (the frame's 0.45 m is the front distance).
+  EXPECT_GT(drive.left_mps, 0.08) << drive.reason;
+  EXPECT_NEAR(drive.left_mps, drive.right_mps, 0.05);
+  EXPECT_NE(drive.reason.find("following the route"), std::string::npos) << drive.reason;
+
+  // A person stepping into the doorway: the rule base decides again.
+  std::array<double, 8> stepped_in = kDoorway;
+  stepped_in[4] = 0.4;
+  const Decision yield = followed.step(ring(stepped_in, kClear), std::nullopt, kNow + 100'000'000);
+  EXPECT_NE(yield.reason.find("the rule base decides: sonar 4"), std::string::npos) << yield.reason;
+  EXPECT_LT(yield.left_mps + yield.right_mps, 0.3) << yield.reason;
+}
+
+TEST(RouteFollowerCore, FollowingNeedsAPlannedRoute) {
+  ControllerConfig config;
+  config.goal = GoalConfig{4, 0};
+  config.follow_route = RouteFollowConfig{};
+  EXPECT_THROW(ControllerCore(FuzzyEngine::from_file(PMESH_FUZZY_GOAL_RULES), config),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pmesh::fuzzy
