@@ -96,17 +96,23 @@ void BM_RoutePlan(benchmark::State& state) {
 }
 BENCHMARK(BM_RoutePlan)->Unit(benchmark::kMicrosecond);
 
-// One --turn-clearance check: sixteen sonars, six of them with near echoes.
-void BM_TurnClearancePlan(benchmark::State& state) {
+// Sixteen sonars round a 0.2 m circle, every one with an echo at range_of(sonar).
+template <typename RangeOf>
+SonarSnapshot ring_scan(RangeOf range_of) {
   SonarSnapshot scan;
   scan.max_range_m = 5;
   scan.beam_width_rad = 30 * M_PI / 180;
   for (int s = 0; s < 16; ++s) {
     const double heading = (s < 8 ? 90 - s * 25.7 : -90 - (s - 8) * 25.7) * M_PI / 180;
-    const double range = s % 3 == 0 ? 0.3 : 2.0;
     scan.readings.push_back(
-        {s, range, true, 0.05, 0.2 * std::cos(heading), 0.2 * std::sin(heading), heading});
+        {s, range_of(s), true, 0.05, 0.2 * std::cos(heading), 0.2 * std::sin(heading), heading});
   }
+  return scan;
+}
+
+// One --turn-clearance check: sixteen sonars, six of them with near echoes.
+void BM_TurnClearancePlan(benchmark::State& state) {
+  const SonarSnapshot scan = ring_scan([](int s) { return s % 3 == 0 ? 0.3 : 2.0; });
   const TurnClearance tc;
   for (auto _ : state) {
     const TurnPlan p = tc.plan(scan, +1);
@@ -118,15 +124,8 @@ BENCHMARK(BM_TurnClearancePlan)->Unit(benchmark::kMicrosecond);
 // One --follow-route step with the way clear (both path strips checked): sixteen sonars, all
 // with echoes beside the path.
 void BM_RouteFollowStep(benchmark::State& state) {
-  SonarSnapshot scan;
-  scan.max_range_m = 5;
-  scan.beam_width_rad = 30 * M_PI / 180;
-  for (int s = 0; s < 16; ++s) {
-    const double heading = (s < 8 ? 90 - s * 25.7 : -90 - (s - 8) * 25.7) * M_PI / 180;
-    scan.readings.push_back(
-        {s, 2.0, true, 0.05, 0.2 * std::cos(heading), 0.2 * std::sin(heading), heading});
-  }
-  scan.readings[3].range_m = scan.readings[4].range_m = 4.0;  // the way ahead open
+  // The way ahead (sonars 3 and 4) open.
+  const SonarSnapshot scan = ring_scan([](int s) { return s == 3 || s == 4 ? 4.0 : 2.0; });
   RouteFollower follower;
   for (auto _ : state) {
     const FollowStep f = follower.step(0.3, 2.0, scan, 0);
