@@ -176,6 +176,24 @@ int main(int argc, char** argv) {
   app.add_flag("--follow-route", follow_route,
                "goal mode with --plan-route: drive along the route while no echo lies in the "
                "path ahead, instead of only steering the rule base by it (off by default)");
+  pmesh::fuzzy::RouteFollowConfig follow;
+  app.add_option("--follow-cruise", follow.cruise_mps,
+                 "with --follow-route: the forward speed along a clear route, m/s")
+      ->check(checked(Range::closed(0.05, 0.7, "m/s")))
+      ->capture_default_str();
+  app.add_option("--follow-slow-gain", follow.slow_gain,
+                 "with --follow-route: forward speed at most this times (front - 0.25 m), 1/s")
+      ->check(checked(Range::closed(0.1, 5, "1/s")))
+      ->capture_default_str();
+  app.add_option("--follow-hand-back", follow.yield_s,
+                 "with --follow-route: an echo in the path gives the rule base the wheels this "
+                 "long, s")
+      ->check(checked(Range::closed(0.1, 60, "s")))
+      ->capture_default_str();
+  app.add_option("--follow-max-hand-back", follow.max_yield_s,
+                 "with --follow-route: hand-backs in quick succession double up to this, s")
+      ->check(checked(Range::closed(0.1, 600, "s")))
+      ->capture_default_str();
   bool turn_clearance = false;
   app.add_flag("--turn-clearance", turn_clearance,
                "check with the whole sonar ring that a turn in place would not swing a corner "
@@ -229,7 +247,20 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fuzzy-controller: --follow-route needs --plan-route\n");
     return 2;
   }
-  if (follow_route) config.controller.follow_route = pmesh::fuzzy::RouteFollowConfig{};
+  const size_t follow_tuning = app.count("--follow-cruise") + app.count("--follow-slow-gain") +
+                               app.count("--follow-hand-back") +
+                               app.count("--follow-max-hand-back");
+  if (!follow_route && follow_tuning > 0) {
+    std::fprintf(stderr, "fuzzy-controller: the --follow-* settings need --follow-route\n");
+    return 2;
+  }
+  if (follow.max_yield_s < follow.yield_s) {
+    std::fprintf(stderr,
+                 "fuzzy-controller: --follow-max-hand-back %g is below --follow-hand-back %g\n",
+                 follow.max_yield_s, follow.yield_s);
+    return 2;
+  }
+  if (follow_route) config.controller.follow_route = follow;
   if (turn_clearance) config.controller.turn_clearance = pmesh::fuzzy::TurnClearanceConfig{};
   if (!goal.empty()) {
     pmesh::fuzzy::GoalConfig g;

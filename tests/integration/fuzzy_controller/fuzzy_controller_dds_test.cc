@@ -330,6 +330,19 @@ TEST(FuzzyControllerDds, RouteSettingsWithoutTheirModeAreRefused) {
   EXPECT_EQ(follow_alone.exit_code, 2);
   EXPECT_NE(follow_alone.err.find("--follow-route needs --plan-route"), std::string::npos)
       << follow_alone.err;
+  const auto follow_tuning = testing::run_program(
+      {fc, "--follow-cruise", "0.2", "--goal", "2,0", "--plan-route", "--eval", "1", "1", "1"},
+      30s);
+  EXPECT_EQ(follow_tuning.exit_code, 2);
+  EXPECT_NE(follow_tuning.err.find("need --follow-route"), std::string::npos) << follow_tuning.err;
+  const auto inverted = testing::run_program(
+      {fc, "--goal", "2,0", "--plan-route", "--follow-route", "--follow-hand-back", "10",
+       "--follow-max-hand-back", "5", "--eval", "1", "1", "1"},
+      30s);
+  EXPECT_EQ(inverted.exit_code, 2);
+  EXPECT_NE(inverted.err.find("--follow-max-hand-back 5 is below --follow-hand-back 10"),
+            std::string::npos)
+      << inverted.err;
 }
 
 }  // namespace
