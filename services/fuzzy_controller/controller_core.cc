@@ -29,7 +29,14 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
   if (config_.goal && config_.route) route_.emplace(*config_.route);
   if (config_.follow_route && !config_.route)
     throw std::invalid_argument("following the route needs a planned route");
-  if (route_ && config_.follow_route) follower_.emplace(*config_.follow_route);
+  if (route_ && config_.follow_route) {
+    // The follower slows towards the emergency stop's distance and reads the echoes the rest of
+    // the controller trusts: the same settings, not copies of their defaults.
+    RouteFollowConfig c = *config_.follow_route;
+    c.stop_front_m = config_.safety.emergency_stop_m;
+    c.max_reading_age_s = config_.fusion.max_reading_age_s;
+    follower_.emplace(c);
+  }
   if (config_.turn_clearance || config_.back_off_from_emergency) {
     TurnClearanceConfig c = config_.turn_clearance.value_or(TurnClearanceConfig{});
     c.max_reading_age_s = config_.fusion.max_reading_age_s;

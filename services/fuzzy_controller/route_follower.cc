@@ -21,9 +21,7 @@ int RouteFollower::blocking_sonar(const SonarSnapshot& sonar, double direction_r
     const double ey = r.y_m + r.range_m * std::sin(r.heading_rad);
     // A point inside the body itself is no obstacle (an echo off the robot's own frame), as in
     // TurnClearance.
-    if (ex <= config_.half_length_m && std::abs(ey) <= config_.half_width_m &&
-        ex >= -config_.half_length_m)
-      continue;
+    if (std::abs(ex) <= config_.half_length_m && std::abs(ey) <= config_.half_width_m) continue;
     // In the strip's own frame. It starts at the body's centre, not its front: an echo in the
     // margin beside the front corners is in the way as much as one ahead of them.
     const double x = c * ex - s * ey, y = s * ex + c * ey;

@@ -31,19 +31,19 @@ namespace pmesh::fuzzy {
 struct RouteFollowConfig {
   double cruise_mps = 0.3;         // forward speed with the waypoint straight ahead, way open
   double slow_gain = 0.6;          // forward speed at most this times (front - stop_front_m)
-  double stop_front_m = 0.25;      // the emergency stop's distance
+  double stop_front_m = 0.25;      // the emergency stop's distance (the core sets it)
   double heading_gain_mps = 0.3;   // turn speed (per wheel) per radian off the waypoint
   double max_turn_mps = 0.15;      // the most turn while driving on
   double turn_in_place_rad = 0.8;  // the waypoint farther off the heading: turn on the spot
   double turn_mps = 0.2;           // wheel speed of that turn on the spot
   double half_length_m = 0.26;     // the body about its centre (508 x 497 mm)
   double half_width_m = 0.25;
-  double margin_m = 0.0;         // the path strip is this much wider than the body
-  double check_ahead_m = 0.5;    // and reaches this far beyond its front
-  double yield_s = 2.0;          // after an echo in the path, the rule base drives this long,
-  double max_yield_s = 16.0;     // doubled up to this while the follower's spells between yields
-  double settled_spell_s = 4.0;  // last shorter than this (the two take turns at one place)
-  double max_reading_age_s = 1.0;
+  double margin_m = 0.0;           // the path strip is this much wider than the body
+  double check_ahead_m = 0.5;      // and reaches this far beyond its front
+  double yield_s = 2.0;            // after an echo in the path, the rule base drives this long,
+  double max_yield_s = 16.0;       // doubled up to this while the follower's spells between yields
+  double settled_spell_s = 4.0;    // last shorter than this (the two take turns at one place)
+  double max_reading_age_s = 1.0;  // the fusion's (the core sets it)
 };
 
 struct FollowStep {

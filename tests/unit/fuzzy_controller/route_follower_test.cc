@@ -149,6 +149,22 @@ TEST(RouteFollowerCore, TheFollowerTakesTheDoorwayTheRuleBaseTurnsAwayFrom) {
   EXPECT_LT(yield.left_mps + yield.right_mps, 0.3) << yield.reason;
 }
 
+TEST(RouteFollowerCore, TheFollowerSlowsTowardsTheControllersOwnEmergencyStop) {
+  ControllerCore standard = route_core(true);
+  const Decision at_025 = standard.step(ring(kDoorway, kClear), std::nullopt, kNow);
+  ControllerConfig config;
+  config.goal = GoalConfig{4, 0};
+  config.route = RouteGuideConfig{};
+  config.follow_route = RouteFollowConfig{};
+  config.safety.emergency_stop_m = 0.35;  // still below the frame's 0.45 m
+  ControllerCore cautious(FuzzyEngine::from_file(PMESH_FUZZY_GOAL_RULES), config);
+  cautious.on_odometry({kNow, 0, 0, 0});
+  const Decision at_035 = cautious.step(ring(kDoorway, kClear), std::nullopt, kNow);
+  ASSERT_NE(at_035.reason.find("following the route"), std::string::npos) << at_035.reason;
+  // 0.6 x (front - stop): 0.1 m nearer the stop, 0.06 m/s slower.
+  EXPECT_NEAR(at_025.left_mps - at_035.left_mps, 0.06, 1e-6) << at_035.reason;
+}
+
 TEST(RouteFollowerCore, FollowingNeedsAPlannedRoute) {
   ControllerConfig config;
   config.goal = GoalConfig{4, 0};
