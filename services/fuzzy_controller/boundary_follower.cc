@@ -12,10 +12,6 @@ double seconds(int64_t ns) {
   return static_cast<double>(ns) * 1e-9;
 }
 
-bool fresh(const SonarRange& r, double max_age_s) {
-  return r.age_s <= max_age_s;
-}
-
 }  // namespace
 
 double BoundaryFollower::range_towards(const SonarSnapshot& sonar, double direction_rad,
@@ -23,7 +19,7 @@ double BoundaryFollower::range_towards(const SonarSnapshot& sonar, double direct
   double d = sonar.max_range_m;
   bool measured = false;
   for (const SonarRange& r : sonar.readings) {
-    if (!fresh(r, max_reading_age_s)) continue;
+    if (!fresh_reading(r, max_reading_age_s)) continue;
     if (std::abs(std::remainder(r.heading_rad - direction_rad, 2 * M_PI)) > half_cone_rad) continue;
     measured = true;
     if (r.echo) d = std::min(d, r.range_m);
@@ -39,7 +35,7 @@ double BoundaryFollower::side_distance(const SonarSnapshot& sonar, int side,
   // to about 0.6 of its distance), so a follow that starts facing the wall first turns away.
   double d = sonar.max_range_m;
   for (const SonarRange& r : sonar.readings) {
-    if (!r.echo || !fresh(r, max_reading_age_s)) continue;
+    if (!fresh_echo(r, sonar, max_reading_age_s)) continue;
     const double s = std::sin(r.heading_rad) * side;
     if (s < 0.49) continue;  // sin(30 degrees), with rounding room
     d = std::min(d, r.range_m * s);

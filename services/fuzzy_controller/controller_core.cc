@@ -257,7 +257,7 @@ int ControllerCore::more_open_side(const SonarSnapshot& sonar) const {
   auto nearest = [&](const std::vector<int>& group) {
     double d = sonar.max_range_m;
     for (const SonarRange& r : sonar.readings) {
-      if (!r.echo || !(r.age_s <= config_.fusion.max_reading_age_s)) continue;
+      if (!fresh_echo(r, sonar, config_.fusion.max_reading_age_s)) continue;
       if (std::find(group.begin(), group.end(), r.index) != group.end()) d = std::min(d, r.range_m);
     }
     return d;

@@ -41,7 +41,7 @@ FusedInput InputFusion::sonar_min(const SonarSnapshot& sonar, const std::vector<
   bool any = false;
   for (const SonarRange& r : sonar.readings) {
     if (std::find(group.begin(), group.end(), r.index) == group.end()) continue;
-    if (!(r.age_s <= config_.max_reading_age_s)) continue;  // stale (or NaN age)
+    if (!fresh_reading(r, config_.max_reading_age_s)) continue;
     any = true;
     if (path_only && r.echo && !echo_in_path(sonar, r)) continue;  // beside the robot: clear ahead
     const double range = r.echo ? r.range_m : sonar.max_range_m;

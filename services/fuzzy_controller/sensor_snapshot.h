@@ -27,10 +27,16 @@ struct SonarSnapshot {
   std::vector<SonarRange> readings;
 };
 
-// A reading that is an echo to act on: fresh (its age within max_age_s, not negative) and a
-// finite range within the sonar's.
+// A reading to count at all, echo or not: its age within max_age_s. A negative or NaN age is a
+// broken stamp, not a new reading, so it counts as stale. Every rule of the controller that reads
+// the sonar asks this one question, so they agree on which readings a scan holds.
+inline bool fresh_reading(const SonarRange& r, double max_age_s) {
+  return r.age_s >= 0 && r.age_s <= max_age_s;
+}
+
+// A reading that is an echo to act on: fresh and a finite range within the sonar's.
 inline bool fresh_echo(const SonarRange& r, const SonarSnapshot& sonar, double max_age_s) {
-  return r.echo && r.range_m < sonar.max_range_m && r.age_s >= 0 && r.age_s <= max_age_s &&
+  return r.echo && fresh_reading(r, max_age_s) && r.range_m < sonar.max_range_m &&
          std::isfinite(r.range_m);
 }
 

@@ -31,7 +31,7 @@ int SonarMap::integrate(const SonarSnapshot& sonar, const OdometrySnapshot& pose
   // than assuming the P3-AT's 30.
   const double half_beam = sonar.beam_width_rad > 0 ? sonar.beam_width_rad / 2 : 0.087;
   for (const SonarRange& r : sonar.readings) {
-    if (!(r.age_s >= 0 && r.age_s <= config_.max_reading_age_s)) continue;
+    if (!fresh_reading(r, config_.max_reading_age_s)) continue;
     if (!(r.range_m > 0) || !std::isfinite(r.range_m)) continue;
     if (r.index < 0 || r.index > 255) continue;
     if (static_cast<size_t>(r.index) >= drawn_fired_ns_.size())

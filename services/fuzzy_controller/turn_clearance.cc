@@ -56,7 +56,7 @@ bool TurnClearance::group_clear(const SonarSnapshot& sonar, const std::vector<in
   bool any = false;
   for (const SonarRange& r : sonar.readings) {
     if (std::find(group.begin(), group.end(), r.index) == group.end()) continue;
-    if (!(r.age_s >= 0 && r.age_s <= config_.max_reading_age_s)) continue;
+    if (!fresh_reading(r, config_.max_reading_age_s)) continue;
     any = true;
     if (fresh_echo(r, sonar, config_.max_reading_age_s) && r.range_m < clear_m) return false;
   }

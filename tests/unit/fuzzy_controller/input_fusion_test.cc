@@ -106,6 +106,15 @@ TEST(InputFusion, StaleReadingsAreIgnored) {
   EXPECT_EQ(in.right_front.source, Source::Sonar);
 }
 
+TEST(InputFusion, ABrokenAgeCountsAsStale) {
+  // The safety policy refuses such a scan before fusion sees it; fusion alone must still not take
+  // a reading stamped in the future (or NaN) for the freshest one.
+  SonarSnapshot s = scan({0.5, 0.9, 5, 5, 5, 5, 5, 5});
+  s.readings[0].age_s = -0.2;
+  s.readings[1].age_s = NAN;
+  EXPECT_EQ(InputFusion().fuse(s, std::nullopt, kNow).left_front.source, Source::None);
+}
+
 TEST(InputFusion, AllStaleMeansNoSources) {
   const FusedInputs in =
       InputFusion().fuse(scan({1, 1, 1, 1, 1, 1, 1, 1}, 5.0), std::nullopt, kNow);
