@@ -14,6 +14,7 @@ add_library(pmesh_sim_core
   mover_path.cc
   ode_library.cc
   odometry.cc
+  rate_gyro.cc
   pioneer3at.cc
   position_controller.cc
   run_metrics.cc

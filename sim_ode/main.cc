@@ -91,6 +91,8 @@ int main(int argc, char** argv) {
   bool no_movers = false;
   std::string trajectory_csv;
   double goal_radius = 0;
+  bool gyro = false;
+  pmesh::sim::RateGyroConfig gyro_config;
 
   CLI::App app{
       "pioneer-sim: ODE Pioneer 3-AT simulator serving ARCOS on TCP (like MobileSim), "
@@ -120,6 +122,25 @@ int main(int argc, char** argv) {
   app.add_option("--sonar-noise", sonar_noise, "sonar noise standard deviation, metres")
       ->capture_default_str()
       ->check(checked(Range::closed(0, 1, "m")));
+  CLI::Option* gyro_flag = app.add_flag(
+      "--gyro", gyro,
+      "fit the P3-AT's optional rate gyro: the SIP's heading integrates the gyro (ARCOS gyro type "
+      "2) instead of the wheels' difference");
+  app.add_option("--gyro-bias", gyro_config.bias_deg_s,
+                 "with --gyro: the gyro's residual bias after calibration, deg/s")
+      ->capture_default_str()
+      ->check(checked(Range::closed(-1, 1, "deg/s")))
+      ->needs(gyro_flag);
+  app.add_option("--gyro-noise", gyro_config.noise_deg_per_sqrt_s,
+                 "with --gyro: the gyro's angle random walk, deg/sqrt(s)")
+      ->capture_default_str()
+      ->check(checked(Range::closed(0, 1, "deg/sqrt(s)")))
+      ->needs(gyro_flag);
+  app.add_option("--gyro-scale-error", gyro_config.scale_error,
+                 "with --gyro: the gyro's scale-factor error (0.003: reads 0.3 % high)")
+      ->capture_default_str()
+      ->check(checked(Range::closed(-0.1, 0.1)))
+      ->needs(gyro_flag);
   app.add_flag("--headless", headless,
                "accepted for compatibility: there is no GUI, the simulator is always headless");
   app.add_flag("--no-camera", no_camera, "do not render or publish the stereo camera");
@@ -224,6 +245,7 @@ int main(int argc, char** argv) {
   if (duration > 0) run_options.duration_s = duration;
   sim_config.seed = seed;
   sim_config.sonar.noise_stddev_m = sonar_noise;
+  if (gyro) sim_config.gyro = gyro_config;
 
   return pmesh::run_service("pioneer-sim", common, [&](pmesh::ServiceContext& ctx) {
     const std::string world_path = resolve_world(world);
@@ -240,6 +262,7 @@ int main(int argc, char** argv) {
     server_config.port = port;
     server_config.pty_link = pty;
     server_config.robot_name = ctx.robot();
+    server_config.has_gyro = sim.has_gyro();
     server_config.log = [](const std::string& line) { spdlog::warn("{}", line); };
     pmesh::sim::ArcosServer server(server_config, sim);
     pmesh::sim::SimTruthPublisher truth(ctx.participant());
@@ -252,6 +275,12 @@ int main(int argc, char** argv) {
         spec.name, world_path, spec.boxes.size(), spec.cylinders.size(), start.x, start.y,
         start.theta * 180 / std::numbers::pi, speed, bind, server.port(),
         server.pty_path().empty() ? "" : " and " + server.pty_path());
+    if (sim_config.gyro) {
+      spdlog::info(
+          "gyro fitted (CONFIG gyro type 2): the SIP heading integrates it; bias {} deg/s, angle "
+          "random walk {} deg/sqrt(s), scale error {}",
+          gyro_config.bias_deg_s, gyro_config.noise_deg_per_sqrt_s, gyro_config.scale_error);
+    }
     // Tests and scripts wait for this line to know the server is up (and which port it took).
     std::printf("pioneer-sim ready: arcos %s:%u\n", bind.c_str(), server.port());
     std::fflush(stdout);

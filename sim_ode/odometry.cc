@@ -11,8 +11,15 @@ Odometry::Odometry(double effective_track_mm, double x_mm, double y_mm, double t
 }
 
 void Odometry::integrate(double left_mm_s, double right_mm_s, double dt) {
-  const double v = (left_mm_s + right_mm_s) / 2;
-  const double w = (right_mm_s - left_mm_s) / track_mm_;
+  advance((left_mm_s + right_mm_s) / 2, (right_mm_s - left_mm_s) / track_mm_, dt);
+}
+
+void Odometry::integrate_with_gyro(double left_mm_s, double right_mm_s, double gyro_rad_s,
+                                   double dt) {
+  advance((left_mm_s + right_mm_s) / 2, gyro_rad_s, dt);
+}
+
+void Odometry::advance(double v, double w, double dt) {
   // Midpoint heading: exact for constant v and w over the step to second order.
   const double mid = theta_ + w * dt / 2;
   x_ += v * dt * std::cos(mid);

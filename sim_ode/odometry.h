@@ -12,6 +12,8 @@ class Odometry {
                     double theta_rad = 0);
 
   void integrate(double left_mm_s, double right_mm_s, double dt);
+  // With a gyro (rate_gyro.h): the heading turns by the gyro's rate, the wheels give the speed.
+  void integrate_with_gyro(double left_mm_s, double right_mm_s, double gyro_rad_s, double dt);
   void reset(double x_mm = 0, double y_mm = 0, double theta_rad = 0);
 
   double x_mm() const { return x_; }
@@ -20,6 +22,8 @@ class Odometry {
   double distance_mm() const { return distance_; }  // path length since construction
 
  private:
+  void advance(double v_mm_s, double w_rad_s, double dt);
+
   double track_mm_;
   double x_ = 0, y_ = 0, theta_ = 0;
   double distance_ = 0;

@@ -21,6 +21,12 @@ Simulation::Simulation(const WorldSpec& spec, SimConfig config)
       odometry_(config.effective_track_m * 1000),
       odometry_world_(config.effective_track_m * 1000, start_.x * 1000, start_.y * 1000,
                       start_.theta),
+      gyro_([&]() -> std::optional<RateGyro> {
+        if (!config.gyro) return std::nullopt;
+        RateGyroConfig g = *config.gyro;
+        g.seed = config.seed ^ 0x9e3779b97f4a7c15ULL;  // its own stream, not the sonar's
+        return RateGyro(g);
+      }()),
       sonar_([&] {
         SonarConfig s = config.sonar;
         s.seed = config.seed;
@@ -73,8 +79,16 @@ void Simulation::step() {
 
   left_measured_ = robot_.left_wheel_speed() * 1000;
   right_measured_ = robot_.right_wheel_speed() * 1000;
-  odometry_.integrate(left_measured_, right_measured_, dt);
-  odometry_world_.integrate(left_measured_, right_measured_, dt);
+  if (gyro_) {
+    // At rest the firmware holds the heading (it recalibrates the gyro's zero there) rather than
+    // integrating the bias and noise of a robot that does not turn.
+    const double rate = robot_.parked() ? 0.0 : gyro_->measure(robot_.yaw_rate(), dt);
+    odometry_.integrate_with_gyro(left_measured_, right_measured_, rate, dt);
+    odometry_world_.integrate_with_gyro(left_measured_, right_measured_, rate, dt);
+  } else {
+    odometry_.integrate(left_measured_, right_measured_, dt);
+    odometry_world_.integrate(left_measured_, right_measured_, dt);
+  }
   left_stall_.update(motors_enabled_ ? targets_.left_mm_s : 0, left_measured_, now);
   right_stall_.update(motors_enabled_ ? targets_.right_mm_s : 0, right_measured_, now);
 

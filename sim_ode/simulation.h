@@ -13,6 +13,7 @@
 #include "sim_ode/odometry.h"
 #include "sim_ode/pioneer3at.h"
 #include "sim_ode/position_controller.h"
+#include "sim_ode/rate_gyro.h"
 #include "sim_ode/robot_port.h"
 #include "sim_ode/sonar_ring.h"
 #include "sim_ode/trajectory_recorder.h"
@@ -31,6 +32,9 @@ struct SimConfig {
   // The differential track this skid-steer model turns like (measured on this model, see
   // sim_ode/README.md): the controller and the odometry both use it, as the firmware does.
   double effective_track_m = 0.40;
+  // The optional gyro (rate_gyro.h): when set, the odometry's heading comes from it, and the
+  // CONFIG reply says gyro type 2. Its seed is derived from `seed`.
+  std::optional<RateGyroConfig> gyro;
   Pioneer3atParams robot;
   MotionLimits limits;
   SonarConfig sonar;
@@ -80,6 +84,7 @@ class Simulation : public RobotPort {
   const WorldSpec& spec() const { return world_.spec(); }
   const Pose2D& start_pose() const { return start_; }
   bool motors_enabled() const { return motors_enabled_; }
+  bool has_gyro() const { return gyro_.has_value(); }
 
   // RobotPort
   void enable_motors(bool on) override;
@@ -120,6 +125,7 @@ class Simulation : public RobotPort {
   PositionController position_;
   Odometry odometry_;        // the robot's own, reset by SETO
   Odometry odometry_world_;  // never reset, from the start pose: for the picture
+  std::optional<RateGyro> gyro_;
   SonarRing sonar_;
   BumpRings bumpers_;
   TruthMonitor truth_;

@@ -48,6 +48,9 @@ struct ArcosServerConfig {
   std::function<std::chrono::nanoseconds()> wall_clock;    // empty: steady_clock; tests inject one
   double dist_conv_factor = arcos::p3at::kDistConvFactor;  // SIP x/y units per mm is 1/this
   double vel2_divisor = arcos::p3at::kVel2DivisorMmS;      // mm/s per VEL2 unit
+  // The CONFIG reply's gyro type: 2 (the firmware corrects the SIP's heading with the gyro) when
+  // the simulated robot has one, else 0.
+  bool has_gyro = false;
   // Called once per command number the server does not implement, the first time it comes, with
   // a line naming it (the program logs it); may be empty.
   std::function<void(const std::string&)> log;

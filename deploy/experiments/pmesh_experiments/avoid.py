@@ -150,6 +150,7 @@ def build_plan(args, tree, out):
                 controller=c, duration_s=args.duration, speed=args.speed, seed=seed,
                 camera=args.camera, goal=goal, start=start, label=label,
                 controller_flags=args.controller_flags.split() if args.controller_flags else [],
+                sim_flags=args.sim_flags.split() if args.sim_flags else [],
                 params={"kind": kind, "seed": seed, "controller": label}).validate())
     return specs
 
@@ -664,6 +665,9 @@ def main(argv):
                          "one drawn by hand (its name is then its kind)")
     ap.add_argument("--controller-flags", default="",
                     help="more fuzzy-controller flags for every run, e.g. '--wait-when-blocked 4'")
+    ap.add_argument("--sim-flags", default="",
+                    help="more pioneer-sim flags for every run, e.g. '--gyro' (the robot's optional "
+                         "gyro)")
     ap.add_argument("--tag", default="",
                     help="a name for those flags: the runs and tables say CONTROLLER.TAG")
     ap.add_argument("--domains", default="195-214", help="DDS domains to use, A-B (default 195-214)")

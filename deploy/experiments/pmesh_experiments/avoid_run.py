@@ -36,6 +36,7 @@ class AvoidSpec:
     goal: list = field(default_factory=list)   # [x, y], world frame
     start: list = field(default_factory=list)  # [x, y, theta_deg]
     controller_flags: list = field(default_factory=list)
+    sim_flags: list = field(default_factory=list)  # more pioneer-sim flags, e.g. ["--gyro"]
     label: str = ""  # the controller's name in the tables (default: controller)
     params: dict = field(default_factory=dict)
 
@@ -51,7 +52,7 @@ class AvoidSpec:
             raise ValueError(f"run {self.run_id}: duration {self.duration_s} s not within [1, 86400]")
         if not 0.001 <= self.speed <= 1000:
             raise ValueError(f"run {self.run_id}: speed {self.speed} not within [0.001, 1000]")
-        for w in [self.world] + [str(f) for f in self.controller_flags]:
+        for w in [self.world] + [str(f) for f in self.controller_flags + self.sim_flags]:
             if not w or any(c.isspace() for c in w) or "#" in w:
                 raise ValueError(f"run {self.run_id}: {w!r}: profiles split words on blanks "
                                  "and '#' starts a comment")
@@ -82,6 +83,7 @@ def make_profile(spec, run_dir, port, goal_radius=GOAL_RADIUS_M,
     sim = [f"--world {spec.world}", "--port {port}", f"--seed {spec.seed}",
            f"--speed {spec.speed:g}", f"--duration {spec.duration_s:g}",
            f"--trajectory-csv {run_dir}/trajectory.csv", f"--trajectory-png {run_dir}/trajectory.png"]
+    sim += [str(f) for f in spec.sim_flags]
     ctl = [str(f) for f in spec.controller_flags]
     if spec.controller == "goal":
         sim.append(f"--end-at-goal {goal_radius:g}")

@@ -48,6 +48,7 @@ arcos::ConfigPacket build_config(const ArcosServerConfig& server, const MotionSe
   c.front_bumpers = p3at::kBumperSegments;
   c.rear_bumpers = p3at::kBumperSegments;
   c.sonar_cycle_ms = p3at::kSonarCycleMs;
+  c.gyro_type = server.has_gyro ? 2 : 0;
   c.shutdown_voltage_dv = p3at::kShutdownVoltageDv;
   c.firmware_version = "pioneer-sim";
   return c;

@@ -88,6 +88,14 @@ class AvoidPlan(unittest.TestCase):
         self.assertIn("--end-at-goal 0.3", text)
         self.assertIn("--goal 11.3,0 --goal-origin 0.7,0,0 --goal-radius 0.15", text)
 
+    def test_profile_with_simulator_flags(self):
+        spec = avoid_run.AvoidSpec(run_id="r", world="/w/c.yaml", sim_flags=["--gyro"]).validate()
+        sim_line = next(l for l in avoid_run.make_profile(spec, "/run", 19195).splitlines()
+                        if l.startswith("service pioneer-sim"))
+        self.assertIn(" --gyro", sim_line)
+        with self.assertRaises(ValueError):
+            avoid_run.AvoidSpec(run_id="r", world="/w/c.yaml", sim_flags=["--gyro #"]).validate()
+
     def test_goal_controller_needs_a_goal(self):
         with self.assertRaises(ValueError):
             avoid_run.AvoidSpec(run_id="r", world="/w/c.yaml", controller="goal").validate()

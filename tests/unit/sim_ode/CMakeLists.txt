@@ -3,7 +3,7 @@ pmesh_add_unit_test(sim_ode_core_test
     odometry_test.cc position_controller_test.cc
   LIBS pmesh_sim_core)
 pmesh_add_unit_test(sim_ode_simulation_test
-  SOURCES simulation_test.cc position_commands_test.cc bump_rings_test.cc
+  SOURCES simulation_test.cc position_commands_test.cc bump_rings_test.cc rate_gyro_test.cc
   LIBS pmesh_sim_core)
 pmesh_add_unit_test(sim_ode_world_generator_test
   SOURCES world_generator_test.cc moving_obstacle_test.cc run_metrics_test.cc
