@@ -44,7 +44,7 @@ std::optional<SafetyStop> SafetyPolicy::check_scan(const SonarSnapshot& scan,
                         format("rejected scan: sonar %d range %g m", r.index, r.range_m)};
     }
     // A slightly negative age is clock jitter between hosts; more is nonsense.
-    if (!std::isfinite(r.age_s) || r.age_s < -0.5) {
+    if (!std::isfinite(r.age_s) || r.age_s < -kAgeJitterS) {
       return SafetyStop{Mode::Stopped,
                         format("rejected scan: sonar %d age %g s", r.index, r.age_s)};
     }

@@ -27,11 +27,15 @@ struct SonarSnapshot {
   std::vector<SonarRange> readings;
 };
 
-// A reading to count at all, echo or not: its age within max_age_s. A negative or NaN age is a
-// broken stamp, not a new reading, so it counts as stale. Every rule of the controller that reads
-// the sonar asks this one question, so they agree on which readings a scan holds.
+// How far below zero a reading's age may be and still be a reading: clock jitter between the hosts
+// that stamped it. More (or NaN) is a broken stamp; the safety policy refuses such a scan.
+inline constexpr double kAgeJitterS = 0.5;
+
+// A reading to count at all, echo or not: its age within max_age_s (down to -kAgeJitterS). Every
+// rule of the controller that reads the sonar asks this one question, so they agree on which
+// readings a scan holds.
 inline bool fresh_reading(const SonarRange& r, double max_age_s) {
-  return r.age_s >= 0 && r.age_s <= max_age_s;
+  return r.age_s >= -kAgeJitterS && r.age_s <= max_age_s;
 }
 
 // A reading that is an echo to act on: fresh and a finite range within the sonar's.

@@ -106,13 +106,15 @@ TEST(InputFusion, StaleReadingsAreIgnored) {
   EXPECT_EQ(in.right_front.source, Source::Sonar);
 }
 
-TEST(InputFusion, ABrokenAgeCountsAsStale) {
+TEST(InputFusion, ABrokenAgeCountsAsStaleAndClockJitterDoesNot) {
   // The safety policy refuses such a scan before fusion sees it; fusion alone must still not take
-  // a reading stamped in the future (or NaN) for the freshest one.
+  // a reading stamped far in the future (or NaN) for the freshest one.
   SonarSnapshot s = scan({0.5, 0.9, 5, 5, 5, 5, 5, 5});
-  s.readings[0].age_s = -0.2;
+  s.readings[0].age_s = -0.7;
   s.readings[1].age_s = NAN;
   EXPECT_EQ(InputFusion().fuse(s, std::nullopt, kNow).left_front.source, Source::None);
+  s.readings[0].age_s = -0.1;  // within the jitter the safety policy allows
+  EXPECT_DOUBLE_EQ(InputFusion().fuse(s, std::nullopt, kNow).left_front.value_m, 0.5);
 }
 
 TEST(InputFusion, AllStaleMeansNoSources) {
