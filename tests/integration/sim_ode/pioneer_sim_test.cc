@@ -24,6 +24,7 @@
 #include "services/arcos/sip.h"
 #include "tests/support/child_process.h"
 #include "tests/support/test_environment.h"
+#include "tests/unit/arcos/config_decoder.h"
 
 namespace pmesh {
 namespace {
@@ -111,6 +112,9 @@ TEST(PioneerSim, BadFlagsAreRefusedNamingThem) {
   const auto pose = testing::run_program(sim_args("sim-bad-flags", {"--start-pose", "1,2"}), 60s);
   EXPECT_NE(pose.exit_code, 0);
   EXPECT_NE(pose.err.find("--start-pose"), std::string::npos) << pose.err;
+  const auto gyro = testing::run_program(sim_args("sim-bad-flags", {"--gyro-bias", "0.02"}), 60s);
+  EXPECT_NE(gyro.exit_code, 0);
+  EXPECT_NE(gyro.err.find("--gyro-bias requires --gyro"), std::string::npos) << gyro.err;
 }
 
 class ArcosClient {
@@ -125,9 +129,9 @@ class ArcosClient {
   }
   ~ArcosClient() { ::close(fd_); }
   bool connected() const { return connected_; }
-  // Reads what arrived within `wait` and returns the standard SIPs among it.
-  std::vector<arcos::StandardSip> read_sips(std::chrono::milliseconds wait) {
-    std::vector<arcos::StandardSip> sips;
+  // Reads what arrived within `wait` and returns the packets' payloads.
+  std::vector<std::vector<uint8_t>> read_payloads(std::chrono::milliseconds wait) {
+    std::vector<std::vector<uint8_t>> payloads;
     const auto until = std::chrono::steady_clock::now() + wait;
     while (std::chrono::steady_clock::now() < until) {
       pollfd pfd{fd_, POLLIN, 0};
@@ -136,11 +140,25 @@ class ArcosClient {
       const ssize_t n = ::read(fd_, buf, sizeof buf);
       if (n <= 0) break;
       parser_.feed(std::span<const uint8_t>(buf, static_cast<size_t>(n)));
-      while (auto payload = parser_.next()) {
-        if (auto sip = arcos::decode_sip(*payload)) sips.push_back(*sip);
-      }
+      while (auto payload = parser_.next())
+        payloads.emplace_back(payload->begin(), payload->end());
+    }
+    return payloads;
+  }
+  // Reads what arrived within `wait` and returns the standard SIPs among it.
+  std::vector<arcos::StandardSip> read_sips(std::chrono::milliseconds wait) {
+    std::vector<arcos::StandardSip> sips;
+    for (const auto& payload : read_payloads(wait)) {
+      if (auto sip = arcos::decode_sip(payload)) sips.push_back(*sip);
     }
     return sips;
+  }
+  void open_session() {
+    for (uint8_t sync : {arcos::kSync0, arcos::kSync1, arcos::kSync2}) {
+      send(arcos::command_payload(sync));
+      std::this_thread::sleep_for(50ms);
+    }
+    send(arcos::command_payload(arcos::Cmd::Open));
   }
   void send(const std::vector<uint8_t>& payload) {
     const auto packet = arcos::frame_packet(payload);
@@ -153,22 +171,25 @@ class ArcosClient {
   arcos::PacketParser parser_;
 };
 
+// The port the simulator said it took, from its ready line (0: none).
+uint16_t arcos_port(const testing::ChildProcess& sim) {
+  std::smatch m;
+  const std::string out = sim.stdout_text();
+  if (!std::regex_search(out, m, std::regex("arcos 127\\.0\\.0\\.1:(\\d+)"))) return 0;
+  return static_cast<uint16_t>(std::stoi(m[1]));
+}
+
 TEST(PioneerSim, AnArcosClientDrivesItAndTheTruthShowsIt) {
   const std::string robot = "sim-drive";
   Participant participant(testing::test_participant_config(robot));
   Reader<pmesh_SimTruth> reader(participant, {.qos = std::nullopt, .robot = robot});
   testing::ChildProcess sim(sim_args(robot, {"--world", "sim_ode/worlds/empty_room.yaml"}));
   ASSERT_TRUE(sim.wait_for_output("pioneer-sim ready", 30s)) << sim.stderr_text();
-  std::smatch m;
-  const std::string out = sim.stdout_text();
-  ASSERT_TRUE(std::regex_search(out, m, std::regex("arcos 127\\.0\\.0\\.1:(\\d+)")));
-  ArcosClient client(static_cast<uint16_t>(std::stoi(m[1])));
+  const uint16_t port = arcos_port(sim);
+  ASSERT_NE(port, 0) << sim.stdout_text();
+  ArcosClient client(port);
   ASSERT_TRUE(client.connected());
-  for (uint8_t sync : {arcos::kSync0, arcos::kSync1, arcos::kSync2}) {
-    client.send(arcos::command_payload(sync));
-    std::this_thread::sleep_for(50ms);
-  }
-  client.send(arcos::command_payload(arcos::Cmd::Open));
+  client.open_session();
   // Standing in the middle of the 6 m room facing the east wall (inner face at x = 3 m): the
   // forward sonars, 0.245 m ahead of the centre, read about 2.755 m.
   std::map<int, int> sonar_mm;
@@ -203,6 +224,29 @@ TEST(PioneerSim, AnArcosClientDrivesItAndTheTruthShowsIt) {
   ASSERT_TRUE(code.has_value());
   EXPECT_EQ(*code, 0) << sim.stderr_text();
   EXPECT_NE(sim.stderr_text().find("summary:"), std::string::npos);
+}
+
+// The CONFIG reply tells an ARCOS client whether the firmware corrects the heading with a gyro.
+long config_gyro_type(const std::vector<std::string>& flags) {
+  testing::ChildProcess sim(sim_args("sim-gyro", flags));
+  if (!sim.wait_for_output("pioneer-sim ready", 30s)) return -1;
+  ArcosClient client(arcos_port(sim));
+  if (!client.connected()) return -1;
+  client.open_session();
+  client.send(arcos::command_payload(arcos::Cmd::Config));
+  for (int i = 0; i < 20; ++i) {
+    for (const auto& payload : client.read_payloads(200ms)) {
+      arcos::testing::ConfigDecoder config;
+      if (!payload.empty() && payload[0] == 0x20 && config.decode(payload))
+        return config.num("gyro_type");
+    }
+  }
+  return -1;
+}
+
+TEST(PioneerSim, WithGyroTheConfigReplySaysTheFirmwareUsesIt) {
+  EXPECT_EQ(config_gyro_type({"--gyro", "--gyro-bias", "0"}), 2);
+  EXPECT_EQ(config_gyro_type({}), 0);
 }
 
 }  // namespace
