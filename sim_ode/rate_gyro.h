@@ -1,8 +1,9 @@
 // The P3-AT's optional rate gyro, as ARCOS uses it when the robot's gyro type is 2 ("used by the
 // microcontroller"): the firmware integrates the gyro's yaw rate into the SIP's heading instead of
 // the wheels' difference, and advances x and y along that heading by the wheels' mean. A skid-steer
-// robot's heading from its wheels is poor (the wheels slip sideways in every turn, and a push the
-// wheels do not feel turns it unseen); the gyro sees the body's turn however it comes about.
+// robot's heading from its wheels is poor (it turns by skidding them, so their difference tells
+// only roughly how far it turned, and a push the wheels do not feel turns it unseen); the gyro
+// sees the body's turn however it comes about. It does not see the body sliding sideways.
 //
 // The model is a MEMS rate gyro after the firmware's calibration at rest: a residual constant
 // bias, a scale-factor error, and white rate noise (angle random walk: the integrated heading's
