@@ -181,8 +181,10 @@ int main(int argc, char** argv) {
                  "with --follow-route: the forward speed along a clear route, m/s")
       ->check(checked(Range::closed(0.05, 0.7, "m/s")))
       ->capture_default_str();
-  app.add_option("--follow-slow-gain", follow.slow_gain,
-                 "with --follow-route: forward speed at most this times (front - 0.25 m), 1/s")
+  app.add_option(
+         "--follow-slow-gain", follow.slow_gain,
+         "with --follow-route: forward speed at most this times (front - the emergency stop's "
+         "distance), 1/s")
       ->check(checked(Range::closed(0.1, 5, "1/s")))
       ->capture_default_str();
   app.add_option("--follow-hand-back", follow.yield_s,

@@ -117,11 +117,12 @@ TEST(RouteFollower, TakingTurnsAtOnePlaceDoublesTheRuleBasesSpellAndATurnIsNotMa
   EXPECT_TRUE(ahead_only.step(-1.5, kOpen, blocked, kNow).driving);
 }
 
-ControllerCore route_core(bool follow) {
+ControllerCore route_core(bool follow, double emergency_stop_m = SafetyConfig{}.emergency_stop_m) {
   ControllerConfig config;
   config.goal = GoalConfig{4, 0};
   config.route = RouteGuideConfig{};
   if (follow) config.follow_route = RouteFollowConfig{};
+  config.safety.emergency_stop_m = emergency_stop_m;
   ControllerCore core(FuzzyEngine::from_file(PMESH_FUZZY_GOAL_RULES), config);
   core.on_odometry({kNow, 0, 0, 0});
   return core;
@@ -152,13 +153,7 @@ TEST(RouteFollowerCore, TheFollowerTakesTheDoorwayTheRuleBaseTurnsAwayFrom) {
 TEST(RouteFollowerCore, TheFollowerSlowsTowardsTheControllersOwnEmergencyStop) {
   ControllerCore standard = route_core(true);
   const Decision at_025 = standard.step(ring(kDoorway, kClear), std::nullopt, kNow);
-  ControllerConfig config;
-  config.goal = GoalConfig{4, 0};
-  config.route = RouteGuideConfig{};
-  config.follow_route = RouteFollowConfig{};
-  config.safety.emergency_stop_m = 0.35;  // still below the frame's 0.45 m
-  ControllerCore cautious(FuzzyEngine::from_file(PMESH_FUZZY_GOAL_RULES), config);
-  cautious.on_odometry({kNow, 0, 0, 0});
+  ControllerCore cautious = route_core(true, 0.35);  // a stop still below the frame's 0.45 m
   const Decision at_035 = cautious.step(ring(kDoorway, kClear), std::nullopt, kNow);
   ASSERT_NE(at_035.reason.find("following the route"), std::string::npos) << at_035.reason;
   // 0.6 x (front - stop): 0.1 m nearer the stop, 0.06 m/s slower.
