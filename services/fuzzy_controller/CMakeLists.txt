@@ -1,7 +1,8 @@
 # fuzzy-controller: the fuzzy obstacle-avoidance controller (issue 5).
 #   pmesh_fuzzy_core     the DDS-free core: FuzzyEngine, InputFusion, SafetyPolicy, ScanWatchdog,
 #                        GoalTracker, BoundaryFollower, SonarMap, plan_route,
-#                        RouteGuide, RouteFollower, TurnClearance, ControllerCore
+#                        RouteGuide, RouteFollower, write_map_image, TurnClearance,
+#                        ControllerCore
 #   pmesh_fuzzy_service  the thin DDS adapter around the core
 #   fuzzy-controller     the program (the service, or --eval without DDS)
 add_library(pmesh_fuzzy_core STATIC
@@ -15,6 +16,7 @@ add_library(pmesh_fuzzy_core STATIC
   route_planner.cc
   route_guide.cc
   route_follower.cc
+  map_image.cc
   turn_clearance.cc
   scan_watchdog.cc
   evaluation_report.cc

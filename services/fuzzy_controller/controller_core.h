@@ -146,6 +146,12 @@ class ControllerCore {
   int64_t idle_deadline_ns() const { return watchdog_.deadline_ns(); }
 
   const ControllerConfig& config() const { return config_; }
+  // Goal mode with a planned route: the guide (its map and route), for pictures; else null.
+  const RouteGuide* route_guide() const { return route_ ? &*route_ : nullptr; }
+  // Goal mode: the latest odometry pose, if any came.
+  std::optional<OdometrySnapshot> pose() const {
+    return goal_ ? goal_->pose() : std::optional<OdometrySnapshot>{};
+  }
   FuzzyEngine& engine() { return engine_; }
 
  private:

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cstdio>
 #include <optional>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
 #include "idl/service/executor.h"
+#include "services/fuzzy_controller/map_image.h"
 
 namespace pmesh::fuzzy {
 namespace {
@@ -150,6 +152,22 @@ void FuzzyControllerService::report(const Decision& d) {
   }
 }
 
+void FuzzyControllerService::dump_map(const std::string& name) {
+  const RouteGuide* guide = core_.route_guide();
+  if (config_.map_dump_dir.empty() || guide == nullptr || dump_failed_) return;
+  MapImageContent content;
+  content.map = &guide->map();
+  content.route = &guide->route();
+  content.pose = core_.pose();
+  if (config_.controller.goal)
+    content.goal = RoutePoint{config_.controller.goal->x_m, config_.controller.goal->y_m};
+  const std::string error = write_map_image(content, config_.map_dump_dir + "/" + name);
+  if (!error.empty() && error != "nothing drawn yet") {
+    spdlog::warn("--map-dump: {}; no more map pictures this run", error);
+    dump_failed_ = true;
+  }
+}
+
 int FuzzyControllerService::run() {
   Participant& participant = context_.participant();
   const std::string robot = context_.robot();
@@ -173,6 +191,8 @@ int FuzzyControllerService::run() {
     });
   std::optional<StereoSnapshot> latest_stereo;
   uint64_t steps = 0;
+  const int64_t started_ns = now_ns();
+  int64_t next_dump_ns = started_ns;
 
   // The stale-sonar stop: the core says when it is due and what to send.
   const EventLoop::TimerId idle =
@@ -205,6 +225,13 @@ int FuzzyControllerService::run() {
     const Decision d = core_.step(snapshot_of(scan), latest_stereo, received);
     publisher.publish(d, received);
     report(d);
+    if (!config_.map_dump_dir.empty() && received >= next_dump_ns) {
+      char name[32];
+      std::snprintf(name, sizeof name, "map-%04lld.ppm",
+                    static_cast<long long>((received - started_ns) / 1'000'000'000));
+      dump_map(name);
+      next_dump_ns = received + static_cast<int64_t>(config_.map_dump_every_s * 1e9);
+    }
     spdlog::debug(
         "scan {}: left {:.2f} right {:.2f} front {:.2f} ({}) -> fuzzy {:+.3f} {:+.3f} -> "
         "{:+.3f} {:+.3f} {}: {}",
@@ -224,6 +251,7 @@ int FuzzyControllerService::run() {
   // The last command is a stop, and it is delivered before the process goes.
   publisher.publish(ControllerCore::stop("shutting down"));
   publisher.flush(std::chrono::seconds(1));
+  dump_map("map-final.ppm");
   spdlog::info("shutting down after {} steps; robot stopped", steps);
   return 0;
 }

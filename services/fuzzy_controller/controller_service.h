@@ -17,6 +17,11 @@ struct ServiceConfig {
   double scan_timeout_s = 0.5;  // no SonarScan for this long: publish a stop
   bool use_stereo = true;       // false: sonar only, StereoObstacle is not read
   std::string stereo_robot;     // key of the StereoObstacle samples; empty: the service's robot
+  // Goal mode with a planned route: write the sonar map and the route as a picture into this
+  // directory every map_dump_every_s (map-SSSS.ppm, SSSS the seconds since the start) and at
+  // shutdown (map-final.ppm). Empty: no pictures.
+  std::string map_dump_dir;
+  double map_dump_every_s = 5;
 };
 
 class FuzzyControllerService {
@@ -29,12 +34,15 @@ class FuzzyControllerService {
  private:
   // Logs and reports (heartbeat) mode changes, not every step.
   void report(const Decision& d);
+  // Writes the map picture `name` (map_dump_dir set); warns once when it cannot.
+  void dump_map(const std::string& name);
 
   ServiceContext& context_;
   ServiceConfig config_;
   ControllerCore core_;
   Mode last_mode_ = Mode::Stopped;
   std::string last_reason_;
+  bool dump_failed_ = false;
 };
 
 }  // namespace pmesh::fuzzy

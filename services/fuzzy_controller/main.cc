@@ -196,6 +196,14 @@ int main(int argc, char** argv) {
                  "with --follow-route: hand-backs in quick succession double up to this, s")
       ->check(checked(Range::closed(0.1, 600, "s")))
       ->capture_default_str();
+  app.add_option("--map-dump", config.map_dump_dir,
+                 "with --plan-route: write the sonar map and the route as a picture (PPM) into "
+                 "this directory every --map-dump-every seconds and at shutdown")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--map-dump-every", config.map_dump_every_s,
+                 "with --map-dump: seconds between two pictures, s")
+      ->check(checked(Range::closed(0.5, 600, "s")))
+      ->capture_default_str();
   bool turn_clearance = false;
   app.add_flag("--turn-clearance", turn_clearance,
                "check with the whole sonar ring that a turn in place would not swing a corner "
@@ -245,6 +253,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (plan_route) config.controller.route = route;
+  if (!plan_route && app.count("--map-dump") + app.count("--map-dump-every") > 0) {
+    std::fprintf(stderr, "fuzzy-controller: --map-dump and --map-dump-every need --plan-route\n");
+    return 2;
+  }
+  if (app.count("--map-dump-every") > 0 && app.count("--map-dump") == 0) {
+    std::fprintf(stderr, "fuzzy-controller: --map-dump-every needs --map-dump DIR\n");
+    return 2;
+  }
   if (follow_route && !plan_route) {
     std::fprintf(stderr, "fuzzy-controller: --follow-route needs --plan-route\n");
     return 2;
