@@ -50,6 +50,32 @@ int SonarMap::integrate(const SonarSnapshot& sonar, const OdometrySnapshot& pose
   return drawn;
 }
 
+bool SonarMap::explaining_cell(double x_m, double y_m, double heading_rad, double half_beam_rad,
+                               double range_m, int& cell_x, int& cell_y) const {
+  const double reach = range_m + config_.explain_band_m;
+  int x0, y0, x1, y1;
+  if (!cell_of(std::max(x_m - reach, -config_.half_extent_m),
+               std::max(y_m - reach, -config_.half_extent_m), x0, y0) ||
+      !cell_of(std::min(x_m + reach, config_.half_extent_m - 1e-9),
+               std::min(y_m + reach, config_.half_extent_m - 1e-9), x1, y1))
+    return false;
+  double best_off = INFINITY;
+  for (int iy = y0; iy <= y1; ++iy) {
+    for (int ix = x0; ix <= x1; ++ix) {
+      if (!occupied(ix, iy)) continue;
+      const double dx = x_of(ix) - x_m, dy = y_of(iy) - y_m;
+      if (std::abs(std::hypot(dx, dy) - range_m) > config_.explain_band_m) continue;
+      const double off = std::abs(std::remainder(std::atan2(dy, dx) - heading_rad, 2 * M_PI));
+      if (off <= half_beam_rad && off < best_off) {
+        best_off = off;
+        cell_x = ix;
+        cell_y = iy;
+      }
+    }
+  }
+  return best_off <= half_beam_rad;
+}
+
 void SonarMap::draw_reading(double x_m, double y_m, double heading_rad, double half_beam_rad,
                             double range_m, bool echo) {
   const double free_to = std::min(echo ? range_m - config_.cell_m : range_m, config_.free_range_m);
@@ -65,6 +91,14 @@ void SonarMap::draw_reading(double x_m, double y_m, double heading_rad, double h
   if (!(lo_x <= hi_x && lo_y <= hi_y) || !cell_of(lo_x, lo_y, x0, y0) ||
       !cell_of(hi_x, hi_y, x1, y1))
     return;
+  // An echo the map explains strengthens the cell that explains it, not the axis.
+  bool mark_axis = mark_echo;
+  int explained_x = 0, explained_y = 0;
+  if (mark_echo && config_.explain_echoes &&
+      explaining_cell(x_m, y_m, heading_rad, half_beam_rad, range_m, explained_x, explained_y)) {
+    mark_axis = false;
+    add(explained_x, explained_y, config_.echo_step);
+  }
   const double half_cell = config_.cell_m / 2;
   // The echo's band is a cell and a half wide, so that an arc across the grid leaves no gaps.
   const double echo_band = 0.75 * config_.cell_m;
@@ -79,9 +113,9 @@ void SonarMap::draw_reading(double x_m, double y_m, double heading_rad, double h
       const bool near_axis = d * std::sin(std::min(off, M_PI / 2)) <= half_cell;
       if (!(off <= half_beam_rad || near_axis)) continue;
       const bool arc_middle = off <= config_.echo_half_angle_rad || near_axis;
-      if (mark_echo && arc_middle && std::abs(d - range_m) <= echo_band)
-        add(ix, iy, config_.echo_step);
-      else if (d < free_to)
+      if (mark_echo && arc_middle && std::abs(d - range_m) <= echo_band) {
+        if (mark_axis) add(ix, iy, config_.echo_step);
+      } else if (d < free_to)
         add(ix, iy, -config_.free_step);
     }
   }

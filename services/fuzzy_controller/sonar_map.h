@@ -14,6 +14,14 @@
 // echo_range_m (a wide arc far away would paint doorways shut). A reading with no echo carves free
 // space up to free_range_m. Moving obstacles leave marks that free evidence later clears.
 //
+// An echo the map already explains is not put on the axis: when a cell the map holds for an
+// obstacle lies anywhere on the echo's arc (the whole cone, within explain_band_m of the range),
+// that cell most likely returned it, and it gains the evidence instead. This is what keeps
+// doorways open: a cone aimed into a 0.9 m doorway from 2 m away is wider than the doorway, so it
+// echoes off a door frame the map has already drawn, and marking its axis put an obstacle in the
+// middle of the doorway (the benchmark's doorways_29: the door painted shut after 20 s, and the
+// robot never found it again). Only an echo nothing drawn explains goes on the axis.
+//
 // The map sees the robot's pose from odometry, so it drifts with it; it is for the next tens of
 // metres, not for a lifetime. No DDS; the controller core feeds it each scan.
 #pragma once
@@ -34,6 +42,8 @@ struct SonarMapConfig {
   double free_step = 0.4;             // log-odds per free observation
   double echo_step = 0.9;             // log-odds per echo on a cell of the arc's middle
   double echo_half_angle_rad = 0.09;  // the marked middle: about 5 degrees each side of the axis
+  bool explain_echoes = true;         // an echo with an obstacle cell on its arc marks that cell
+  double explain_band_m = 0.15;       // how near the range an arc cell explains the echo
   double clamp = 4.0;                 // log-odds kept within +-this (the map can change its mind)
   double occupied_above = 0.5;        // a cell with more log-odds than this is an obstacle
   double max_reading_age_s = 0.15;    // only readings this fresh are drawn (the pose is now's)
@@ -65,6 +75,9 @@ class SonarMap {
  private:
   int index(int ix, int iy) const { return iy * size_ + ix; }
   void add(int ix, int iy, double step);
+  // The obstacle cell on the echo's arc nearest its axis, if any (explain_echoes).
+  bool explaining_cell(double x_m, double y_m, double heading_rad, double half_beam_rad,
+                       double range_m, int& cell_x, int& cell_y) const;
 
   SonarMapConfig config_;
   int size_ = 0;

@@ -69,6 +69,36 @@ TEST(SonarMap, EachReadingIsDrawnOnceAndOnlyWhileFresh) {
   EXPECT_TRUE(m.occupied(ix, iy));
 }
 
+// The benchmark's doorways_29: a cone aimed into a 0.9 m doorway from 2 m is wider than the
+// doorway and echoes off a door frame the map already holds; on the axis, that echo painted the
+// doorway shut.
+TEST(SonarMap, AnEchoOffADoorFrameTheMapHoldsLeavesTheDoorwayOpen) {
+  const double frame_range = std::hypot(2.0, 0.45);  // the frame's corner, 13 degrees off axis
+  for (const bool explain : {true, false}) {
+    SCOPED_TRACE(explain ? "explained" : "on the axis");
+    SonarMapConfig config;
+    config.explain_echoes = explain;
+    SonarMap m(config);
+    wall(m, 2, -6, -0.45);  // a doorway from y = -0.45 to 0.45
+    wall(m, 2, 0.45, 6);
+    m.draw_reading(0, 0, 0, 15 * M_PI / 180, frame_range, true);
+    int door_x, door_y;
+    ASSERT_TRUE(m.cell_of(frame_range, 0, door_x, door_y));
+    EXPECT_EQ(m.occupied(door_x, door_y), !explain);
+    // Explained, one of the frames (the one nearer the axis; here they tie) gains the echo.
+    const float frames = at(m, 2, 0.45) + at(m, 2, -0.45);
+    EXPECT_FLOAT_EQ(frames, explain ? 6.9f : 6.0f);
+  }
+}
+
+TEST(SonarMap, AnEchoNothingDrawnExplainsGoesOnTheAxis) {
+  SonarMap m;
+  wall(m, 2, 0.8, 6);  // a wall beyond the cone's edge at that range: it explains nothing
+  m.draw_reading(0, 0, 0, 15 * M_PI / 180, 1.5, true);
+  EXPECT_GT(at(m, 1.5, 0), 0.5f);
+  EXPECT_EQ(at(m, 2, 0.8), 3.0f);
+}
+
 TEST(PlanRoute, AnEmptyMapGivesTheStraightWay) {
   const SonarMap m;
   const Route r = plan_route(m, {0, 0}, {4, 0});
