@@ -16,6 +16,7 @@ add_library(pmesh_fuzzy_core STATIC
   route_planner.cc
   route_guide.cc
   route_follower.cc
+  echo_points.cc
   map_image.cc
   turn_clearance.cc
   scan_watchdog.cc

@@ -212,7 +212,14 @@ bool ControllerCore::follow_route(Decision& d, const SonarSnapshot& sonar, int64
   // A route through what the map holds for a wall is followed too: the map may have painted a
   // doorway shut, and the path check below sees what is really ahead.
   if (!follower_ || !d.route || !d.route->on_route) return false;
-  const FollowStep f = follower_->step(d.route->bearing_rad, d.inputs.front.value_m, sonar, now_ns);
+  // The echoes where the map explains them (a door frame at a cone's edge is not in the way),
+  // which needs the pose the map was drawn from.
+  const std::optional<OdometrySnapshot>& pose = goal_->pose();
+  const double max_age = follower_->config().max_reading_age_s;
+  const FollowStep f = follower_->step(d.route->bearing_rad, d.inputs.front.value_m,
+                                       pose ? map_echo_points(sonar, max_age, route_->map(), *pose)
+                                            : axis_echo_points(sonar, max_age),
+                                       now_ns);
   if (!f.driving) {
     d.reason += "; the rule base decides: " + f.reason;
     return false;

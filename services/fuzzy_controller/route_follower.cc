@@ -12,13 +12,12 @@ int64_t seconds(double s) {
 }
 }  // namespace
 
-int RouteFollower::blocking_sonar(const SonarSnapshot& sonar, double direction_rad) const {
+int RouteFollower::blocking_sonar(const std::vector<EchoPoint>& echoes,
+                                  double direction_rad) const {
   const double half_strip = config_.half_width_m + config_.margin_m;
   const double c = std::cos(-direction_rad), s = std::sin(-direction_rad);
-  for (const SonarRange& r : sonar.readings) {
-    if (!fresh_echo(r, sonar, config_.max_reading_age_s)) continue;
-    const double ex = r.x_m + r.range_m * std::cos(r.heading_rad);
-    const double ey = r.y_m + r.range_m * std::sin(r.heading_rad);
+  for (const EchoPoint& e : echoes) {
+    const double ex = e.x_m, ey = e.y_m;
     // A point inside the body itself is no obstacle (an echo off the robot's own frame), as in
     // TurnClearance.
     if (std::abs(ex) <= config_.half_length_m && std::abs(ey) <= config_.half_width_m) continue;
@@ -26,13 +25,18 @@ int RouteFollower::blocking_sonar(const SonarSnapshot& sonar, double direction_r
     // margin beside the front corners is in the way as much as one ahead of them.
     const double x = c * ex - s * ey, y = s * ex + c * ey;
     if (x > 0 && x <= config_.half_length_m + config_.check_ahead_m && std::abs(y) < half_strip)
-      return r.index;
+      return e.sonar;
   }
   return -1;
 }
 
 FollowStep RouteFollower::step(double bearing_rad, double front_m, const SonarSnapshot& sonar,
                                int64_t now_ns) {
+  return step(bearing_rad, front_m, axis_echo_points(sonar, config_.max_reading_age_s), now_ns);
+}
+
+FollowStep RouteFollower::step(double bearing_rad, double front_m,
+                               const std::vector<EchoPoint>& echoes, int64_t now_ns) {
   FollowStep s;
   char why[112];
   if (now_ns < yield_until_ns_) {
@@ -44,8 +48,8 @@ FollowStep RouteFollower::step(double bearing_rad, double front_m, const SonarSn
   // spot to a waypoint aside, it will drive along the latter next (what the turn itself sweeps
   // is the turn clearance's to check).
   const bool on_the_spot = std::abs(bearing_rad) > config_.turn_in_place_rad;
-  int blocker = on_the_spot ? -1 : blocking_sonar(sonar, 0);
-  if (blocker < 0) blocker = blocking_sonar(sonar, bearing_rad);
+  int blocker = on_the_spot ? -1 : blocking_sonar(echoes, 0);
+  if (blocker < 0) blocker = blocking_sonar(echoes, bearing_rad);
   if (blocker >= 0) {
     // A short spell since the last yield: the two are taking turns at the same place, so the
     // rule base gets longer (the way round is its to find).

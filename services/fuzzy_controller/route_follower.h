@@ -10,11 +10,11 @@
 // to cruise_mps, slower as the front distance falls towards stop_front_m. The way is clear when
 // no fresh echo, put on its beam's axis, lies in the body's path: the strip half_width_m +
 // margin_m each side, from the body's centre to check_ahead_m beyond its front, both straight
-// ahead and turned towards the waypoint (the arc the robot drives lies between the two). An echo
-// from a cone's edge lies farther out than its axis point; the axis is the cautious guess for
-// what is ahead, and what the map marks too. Anything in that path (a person stepping in, a
-// wall the map had wrong) hands the wheels back to the rule base for yield_s, so the two do not
-// take turns at every scan; if they take turns all the same (the follower drives less than
+// ahead and turned towards the waypoint (the arc the robot drives lies between the two). The
+// core puts an echo the sonar map explains on the map's obstacle cell instead (EchoPoint: a door
+// frame at a cone's edge is beside the path, not in it). Anything in that path (a person stepping
+// in, a wall the map had wrong) hands the wheels back to the rule base for yield_s, so the two do
+// not take turns at every scan; if they take turns all the same (the follower drives less than
 // settled_spell_s between yields), each yield is twice the last, up to max_yield_s. A waypoint
 // far aside is turned to on the spot only when the strip towards it is clear. The emergency stop
 // and the turn clearance act on the follower's output as on the rules'. No DDS; the controller
@@ -24,6 +24,9 @@
 #include <cstdint>
 #include <string>
 
+#include <vector>
+
+#include "services/fuzzy_controller/echo_points.h"
 #include "services/fuzzy_controller/sensor_snapshot.h"
 
 namespace pmesh::fuzzy {
@@ -58,12 +61,18 @@ class RouteFollower {
   explicit RouteFollower(RouteFollowConfig config = {}) : config_(config) {}
 
   // One step towards a waypoint `bearing_rad` off the heading (left positive), with the
-  // measured front distance `front_m`.
+  // measured front distance `front_m` and the scan's echoes placed on their axes.
   FollowStep step(double bearing_rad, double front_m, const SonarSnapshot& sonar, int64_t now_ns);
+  // The same with the echoes placed by the caller (map_echo_points).
+  FollowStep step(double bearing_rad, double front_m, const std::vector<EchoPoint>& echoes,
+                  int64_t now_ns);
 
-  // The first fresh echo (its sonar number) whose axis point lies in the path strip turned
-  // `direction_rad` from the heading; -1 none.
-  int blocking_sonar(const SonarSnapshot& sonar, double direction_rad = 0) const;
+  // The first echo (its sonar number) that lies in the path strip turned `direction_rad` from
+  // the heading; -1 none.
+  int blocking_sonar(const std::vector<EchoPoint>& echoes, double direction_rad = 0) const;
+  int blocking_sonar(const SonarSnapshot& sonar, double direction_rad = 0) const {
+    return blocking_sonar(axis_echo_points(sonar, config_.max_reading_age_s), direction_rad);
+  }
 
   const RouteFollowConfig& config() const { return config_; }
 

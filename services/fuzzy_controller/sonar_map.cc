@@ -27,9 +27,7 @@ void SonarMap::add(int ix, int iy, double step) {
 int SonarMap::integrate(const SonarSnapshot& sonar, const OdometrySnapshot& pose) {
   int drawn = 0;
   const double cos_t = std::cos(pose.theta_rad), sin_t = std::sin(pose.theta_rad);
-  // A sender that gives no beam width: a narrow cone (10 degrees), which claims less free space
-  // than assuming the P3-AT's 30.
-  const double half_beam = sonar.beam_width_rad > 0 ? sonar.beam_width_rad / 2 : 0.087;
+  const double half_beam = drawn_half_beam_rad(sonar);
   for (const SonarRange& r : sonar.readings) {
     if (!fresh_reading(r, config_.max_reading_age_s)) continue;
     if (!(r.range_m > 0) || !std::isfinite(r.range_m)) continue;
@@ -74,6 +72,13 @@ bool SonarMap::explaining_cell(double x_m, double y_m, double heading_rad, doubl
     }
   }
   return best_off <= half_beam_rad;
+}
+
+std::optional<MapPoint> SonarMap::explanation(double x_m, double y_m, double heading_rad,
+                                              double half_beam_rad, double range_m) const {
+  int ix, iy;
+  if (!explaining_cell(x_m, y_m, heading_rad, half_beam_rad, range_m, ix, iy)) return std::nullopt;
+  return MapPoint{x_of(ix), y_of(iy)};
 }
 
 void SonarMap::draw_reading(double x_m, double y_m, double heading_rad, double half_beam_rad,

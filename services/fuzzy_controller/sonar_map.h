@@ -27,6 +27,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "services/fuzzy_controller/goal_tracker.h"
@@ -49,6 +50,16 @@ struct SonarMapConfig {
   double max_reading_age_s = 0.15;    // only readings this fresh are drawn (the pose is now's)
 };
 
+struct MapPoint {
+  double x_m = 0, y_m = 0;  // odometry frame
+};
+
+// The cone the map draws a scan's readings as: half its beam width, or a narrow 10 degrees from a
+// sender that gives none (which claims less free space than assuming the P3-AT's 30).
+inline double drawn_half_beam_rad(const SonarSnapshot& sonar) {
+  return sonar.beam_width_rad > 0 ? sonar.beam_width_rad / 2 : 0.087;
+}
+
 class SonarMap {
  public:
   explicit SonarMap(SonarMapConfig config = {});
@@ -67,6 +78,12 @@ class SonarMap {
   void set_log_odds(int ix, int iy, float value) { cells_[index(ix, iy)] = value; }  // tests, tools
   bool occupied(int ix, int iy) const { return cells_[index(ix, iy)] > config_.occupied_above; }
   const SonarMapConfig& config() const { return config_; }
+
+  // Where the map says an echo at `range_m` of a cone from (x, y) along `heading` came from: the
+  // centre of the obstacle cell on its arc nearest the axis; nullopt when nothing drawn explains
+  // it (then the axis is the cautious guess).
+  std::optional<MapPoint> explanation(double x_m, double y_m, double heading_rad,
+                                      double half_beam_rad, double range_m) const;
 
   // Draws one reading (tests, and integrate's work): a cone from (x, y) along `heading`.
   void draw_reading(double x_m, double y_m, double heading_rad, double half_beam_rad,

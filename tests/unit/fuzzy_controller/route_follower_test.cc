@@ -5,9 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "services/fuzzy_controller/controller_core.h"
+#include "services/fuzzy_controller/echo_points.h"
 #include "services/fuzzy_controller/route_follower.h"
 #include "test_scans.h"
 
@@ -126,6 +130,45 @@ ControllerCore route_core(bool follow, double emergency_stop_m = SafetyConfig{}.
   ControllerCore core(FuzzyEngine::from_file(PMESH_FUZZY_GOAL_RULES), config);
   core.on_odometry({kNow, 0, 0, 0});
   return core;
+}
+
+// Sonar 2 (30 degrees left) echoing off a door frame at its cone's outer edge: on the axis the
+// echo lies in the body's path, where the map explains it (the frame drawn already) it does not.
+// The robot stands at (1, 2) facing +y, so the frames' turns are exercised too.
+TEST(EchoPoints, AnEchoTheMapExplainsLiesOnTheDrawnCellAndOneItDoesNotOnItsAxis) {
+  const OdometrySnapshot pose{kNow, 1.0, 2.0, M_PI / 2};
+  auto to_map = [&](double x, double y) { return std::pair{pose.x_m - y, pose.y_m + x}; };
+  SonarMap map;
+  const auto [fx, fy] = to_map(0.44, 0.30);  // the frame, beside the left front corner
+  int cx, cy;
+  ASSERT_TRUE(map.cell_of(fx, fy, cx, cy));
+  map.set_log_odds(cx, cy, 3);
+  // The cell's centre in the robot frame, and sonar 2's range to it.
+  const double px = map.y_of(cy) - pose.y_m, py = pose.x_m - map.x_of(cx);
+  const double tx = 0.227, ty = 0.079;  // sonar 2's transducer
+  const double off = std::abs(std::atan2(py - ty, px - tx) - 30 * M_PI / 180);
+  ASSERT_LT(off, 15 * M_PI / 180);  // inside its cone
+  std::array<double, 8> front = kClear;
+  front[2] = std::hypot(px - tx, py - ty);
+  front[6] = 1.0;  // sonar 6: an echo nothing drawn explains
+  const SonarSnapshot scan = ring(front, kClear);
+
+  const std::vector<EchoPoint> axis = axis_echo_points(scan, 1.0);
+  const std::vector<EchoPoint> placed = map_echo_points(scan, 1.0, map, pose);
+  ASSERT_EQ(axis.size(), 2u);
+  ASSERT_EQ(placed.size(), 2u);
+  EXPECT_EQ(placed[0].sonar, 2);
+  EXPECT_TRUE(placed[0].explained);
+  EXPECT_NEAR(placed[0].x_m, px, 1e-9);
+  EXPECT_NEAR(placed[0].y_m, py, 1e-9);
+  EXPECT_EQ(placed[1].sonar, 6);
+  EXPECT_FALSE(placed[1].explained);
+  EXPECT_NEAR(placed[1].x_m, axis[1].x_m, 1e-9);
+  EXPECT_NEAR(placed[1].y_m, axis[1].y_m, 1e-9);
+
+  const RouteFollower follower;
+  EXPECT_EQ(follower.blocking_sonar(axis), 2);
+  EXPECT_EQ(follower.blocking_sonar(placed), -1);
 }
 
 TEST(RouteFollowerCore, TheFollowerTakesTheDoorwayTheRuleBaseTurnsAwayFrom) {

@@ -1,0 +1,46 @@
+#include "services/fuzzy_controller/echo_points.h"
+
+#include <cmath>
+
+namespace pmesh::fuzzy {
+namespace {
+
+EchoPoint on_axis(const SonarRange& r) {
+  return {r.index, r.x_m + r.range_m * std::cos(r.heading_rad),
+          r.y_m + r.range_m * std::sin(r.heading_rad), false};
+}
+
+}  // namespace
+
+std::vector<EchoPoint> axis_echo_points(const SonarSnapshot& sonar, double max_age_s) {
+  std::vector<EchoPoint> points;
+  for (const SonarRange& r : sonar.readings)
+    if (fresh_echo(r, sonar, max_age_s)) points.push_back(on_axis(r));
+  return points;
+}
+
+std::vector<EchoPoint> map_echo_points(const SonarSnapshot& sonar, double max_age_s,
+                                       const SonarMap& map, const OdometrySnapshot& pose) {
+  std::vector<EchoPoint> points;
+  const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
+  const double half_beam = drawn_half_beam_rad(sonar);
+  for (const SonarRange& r : sonar.readings) {
+    if (!fresh_echo(r, sonar, max_age_s)) continue;
+    EchoPoint p = on_axis(r);
+    // The transducer in the map's frame, as SonarMap::integrate draws it.
+    const double tx = pose.x_m + c * r.x_m - s * r.y_m;
+    const double ty = pose.y_m + s * r.x_m + c * r.y_m;
+    if (const std::optional<MapPoint> cell =
+            map.explanation(tx, ty, pose.theta_rad + r.heading_rad, half_beam, r.range_m)) {
+      // Back into the robot frame.
+      const double dx = cell->x_m - pose.x_m, dy = cell->y_m - pose.y_m;
+      p.x_m = c * dx + s * dy;
+      p.y_m = -s * dx + c * dy;
+      p.explained = true;
+    }
+    points.push_back(p);
+  }
+  return points;
+}
+
+}  // namespace pmesh::fuzzy

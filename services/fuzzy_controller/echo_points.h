@@ -1,0 +1,34 @@
+// EchoPoint: where an echo of the scan lies, in the robot frame, for the route follower's path
+// check. A sonar says only how far the nearest thing in its 30-degree cone is, not where in the
+// cone. On the beam's axis is the only guess without a map; but at a doorway the frame at a
+// cone's edge is then put in the middle of the way, and the follower
+// hands a 0.78 m doorway it is lined up with back to the rule base, which turns away from it
+// (the benchmark's doorways_22: 60 s in front of the last door). With goal mode's sonar map, an
+// echo the map explains (a drawn obstacle cell on its arc, SonarMap::explanation) is put on that
+// cell instead. What is not drawn yet (a person stepping in) stays on the axis, and the emergency
+// stop and the turn clearance still act on the measured ranges. No DDS.
+#pragma once
+
+#include <vector>
+
+#include "services/fuzzy_controller/goal_tracker.h"
+#include "services/fuzzy_controller/sensor_snapshot.h"
+#include "services/fuzzy_controller/sonar_map.h"
+
+namespace pmesh::fuzzy {
+
+struct EchoPoint {
+  int sonar = -1;
+  double x_m = 0, y_m = 0;  // robot frame (x forward, y left)
+  bool explained = false;   // put where the map explains it, not on the axis
+};
+
+// Every fresh echo (fresh_echo with max_age_s) on its beam's axis at its range.
+std::vector<EchoPoint> axis_echo_points(const SonarSnapshot& sonar, double max_age_s);
+
+// The same echoes, each where `map` explains it as seen from the robot at `pose` (odometry
+// frame, the map's), else on its axis.
+std::vector<EchoPoint> map_echo_points(const SonarSnapshot& sonar, double max_age_s,
+                                       const SonarMap& map, const OdometrySnapshot& pose);
+
+}  // namespace pmesh::fuzzy
