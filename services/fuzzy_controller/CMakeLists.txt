@@ -17,6 +17,7 @@ add_library(pmesh_fuzzy_core STATIC
   route_guide.cc
   route_follower.cc
   echo_points.cc
+  map_matcher.cc
   map_image.cc
   turn_clearance.cc
   scan_watchdog.cc

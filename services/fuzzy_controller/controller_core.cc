@@ -45,7 +45,9 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
 }
 
 void ControllerCore::on_odometry(const OdometrySnapshot& pose) {
-  if (goal_) goal_->on_odometry(pose);
+  odometry_ = pose;
+  // Goal mode works in the map's frame: the odometry's, less the drift the route guide found.
+  if (goal_) goal_->on_odometry(route_ ? route_->to_map(pose) : pose);
 }
 
 Decision ControllerCore::stop(std::string reason) {
@@ -119,6 +121,8 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
       inputs.goal_bearing_rad = r.bearing_rad;
       d.goal_event = r.event;
       d.route = r;
+      // The guide may have corrected the drift at this step.
+      if (odometry_) goal_->on_odometry(route_->to_map(*odometry_));
     }
     goal_side_ = inputs.goal_bearing_rad >= 0 ? +1 : -1;
     d.goal_bearing_input_rad = inputs.goal_bearing_rad;

@@ -169,6 +169,7 @@ class ControllerCore {
   std::optional<RouteGuide> route_;           // goal mode with config_.route
   std::optional<RouteFollower> follower_;     // goal mode with config_.follow_route
   std::optional<TurnClearance> turn_clearance_;
+  std::optional<OdometrySnapshot> odometry_;  // the latest pose as the odometry gave it
   int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
   bool wait_for_clear(Decision& d, int64_t now_ns);
   bool follow_route(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);

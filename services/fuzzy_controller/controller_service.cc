@@ -253,6 +253,13 @@ int FuzzyControllerService::run() {
   publisher.flush(std::chrono::seconds(1));
   dump_map("map-final.ppm");
   spdlog::info("shutting down after {} steps; robot stopped", steps);
+  if (const RouteGuide* guide = core_.route_guide(); guide && config_.controller.route->localize) {
+    const MapFromOdometry& t = guide->map_from_odometry();
+    spdlog::info(
+        "map localization: {} corrections, the odometry's drift put at ({:+.3f} m, "
+        "{:+.3f} m, {:+.4f} rad)",
+        guide->corrections(), t.x_m, t.y_m, t.theta_rad);
+  }
   return 0;
 }
 

@@ -172,6 +172,11 @@ int main(int argc, char** argv) {
                  "goal mode with --plan-route: the waypoint is this far along the route, m")
       ->check(checked(Range::closed(0.2, 5, "m")))
       ->capture_default_str();
+  bool map_localize = false;
+  app.add_flag("--map-localize", map_localize,
+               "goal mode with --plan-route: correct the odometry's drift by trying each half "
+               "second's sonar readings against the map at small offsets of the pose (off by "
+               "default; see the README)");
   bool follow_route = false;
   app.add_flag("--follow-route", follow_route,
                "goal mode with --plan-route: drive along the route while no echo lies in the "
@@ -252,6 +257,11 @@ int main(int argc, char** argv) {
                  "fuzzy-controller: --plan-route and --boundary-follow exclude each other\n");
     return 2;
   }
+  if (map_localize && !plan_route) {
+    std::fprintf(stderr, "fuzzy-controller: --map-localize needs --plan-route\n");
+    return 2;
+  }
+  if (map_localize) route.localize = pmesh::fuzzy::MapMatchConfig{};
   if (plan_route) config.controller.route = route;
   if (!plan_route && app.count("--map-dump") + app.count("--map-dump-every") > 0) {
     std::fprintf(stderr, "fuzzy-controller: --map-dump and --map-dump-every need --plan-route\n");

@@ -6,6 +6,15 @@
 
 namespace pmesh::fuzzy {
 
+OdometrySnapshot MapFromOdometry::apply(const OdometrySnapshot& odometry) const {
+  const double c = std::cos(theta_rad), s = std::sin(theta_rad);
+  OdometrySnapshot p = odometry;
+  p.x_m = c * odometry.x_m - s * odometry.y_m + x_m;
+  p.y_m = s * odometry.x_m + c * odometry.y_m + y_m;
+  p.theta_rad = std::remainder(odometry.theta_rad + theta_rad, 2 * M_PI);
+  return p;
+}
+
 RouteGuide::RouteGuide(RouteGuideConfig config) : config_(config), map_(config.map) {}
 
 void RouteGuide::replan(RoutePoint from, RoutePoint goal, std::string& event) {
@@ -34,12 +43,39 @@ void RouteGuide::replan(RoutePoint from, RoutePoint goal, std::string& event) {
   last_try_ = found_by;
 }
 
-RouteStep RouteGuide::step(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
+RouteStep RouteGuide::step(const SonarSnapshot& sonar, const OdometrySnapshot& pose_in_map,
                            RoutePoint goal, int64_t now_ns) {
-  map_.integrate(sonar, pose);
+  OdometrySnapshot pose = pose_in_map;
+  if (config_.localize) {
+    const std::vector<MapReading> fresh = map_.new_readings(sonar, pose);
+    pending_.insert(pending_.end(), fresh.begin(), fresh.end());
+  } else {
+    map_.integrate(sonar, pose);
+  }
   RouteStep s;
   if (planned_ns_ == INT64_MIN ||
       static_cast<double>(now_ns - planned_ns_) * 1e-9 >= config_.replan_s) {
+    if (config_.localize) {
+      const MatchResult m = match_to_map(map_, pending_, pose, *config_.localize);
+      if (m.matched) {
+        // The offset turns about the robot, then shifts: so does the transform, and the pose.
+        MapFromOdometry& t = map_from_odometry_;
+        const double c = std::cos(m.dtheta_rad), sn = std::sin(m.dtheta_rad);
+        const double rx = t.x_m - pose.x_m, ry = t.y_m - pose.y_m;
+        t.x_m = pose.x_m + c * rx - sn * ry + m.dx_m;
+        t.y_m = pose.y_m + sn * rx + c * ry + m.dy_m;
+        t.theta_rad = std::remainder(t.theta_rad + m.dtheta_rad, 2 * M_PI);
+        for (MapReading& r : pending_)
+          r = corrected(r, m.dx_m, m.dy_m, m.dtheta_rad, pose.x_m, pose.y_m);
+        pose.x_m += m.dx_m;  // the robot is the turn's centre: only the shift moves it
+        pose.y_m += m.dy_m;
+        pose.theta_rad = std::remainder(pose.theta_rad + m.dtheta_rad, 2 * M_PI);
+        ++corrections_;
+      }
+      for (const MapReading& r : pending_)
+        map_.draw(r);
+      pending_.clear();
+    }
     replan({pose.x_m, pose.y_m}, goal, s.event);
     planned_ns_ = now_ns;
   }

@@ -11,13 +11,22 @@
 // again with tight_clearance_m; if that fails too, through the map's walls at wall_cost a cell
 // (the route then crosses the thinnest, most likely the doorway, and the sonars open it as the
 // robot comes near). Only a goal outside the map leaves the robot heading for the goal itself.
-// No DDS; the controller core feeds it each step.
+//
+// With `localize` (--map-localize), the guide also keeps the odometry's drift out of the map:
+// the readings of each replan period wait undrawn, are tried against the map (match_to_map), and
+// the offset that fits them best corrects the pose from then on (the map-from-odometry transform
+// the core applies to every odometry pose) before they are drawn. No DDS; the controller core
+// feeds it each step.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
+#include <vector>
+
 #include "services/fuzzy_controller/goal_tracker.h"
+#include "services/fuzzy_controller/map_matcher.h"
 #include "services/fuzzy_controller/route_planner.h"
 #include "services/fuzzy_controller/sensor_snapshot.h"
 #include "services/fuzzy_controller/sonar_map.h"
@@ -31,6 +40,13 @@ struct RouteGuideConfig {
   double wall_cost = 20;            // the last try's cost factor of crossing an obstacle cell
   double lookahead_m = 0.8;         // the waypoint: this far along the route from the robot
   double replan_s = 0.5;
+  std::optional<MapMatchConfig> localize;  // correct the odometry's drift against the map
+};
+
+// Where the map's frame lies from the odometry's: map = R(theta) odometry + (x, y).
+struct MapFromOdometry {
+  double x_m = 0, y_m = 0, theta_rad = 0;
+  OdometrySnapshot apply(const OdometrySnapshot& odometry) const;
 };
 
 struct RouteStep {
@@ -46,13 +62,21 @@ class RouteGuide {
  public:
   explicit RouteGuide(RouteGuideConfig config = {});
 
-  // `pose` is the robot's odometry pose (fresh), `goal` the goal in the same frame.
+  // `pose` is the robot's pose in the map's frame (to_map of the fresh odometry pose), `goal` the
+  // goal in the same frame.
   RouteStep step(const SonarSnapshot& sonar, const OdometrySnapshot& pose, RoutePoint goal,
                  int64_t now_ns);
 
   const SonarMap& map() const { return map_; }
   SonarMap& map() { return map_; }  // tests draw on it
   const Route& route() const { return route_; }
+  // The odometry's drift as corrected so far (identity without `localize`), and how many
+  // replans corrected it.
+  const MapFromOdometry& map_from_odometry() const { return map_from_odometry_; }
+  OdometrySnapshot to_map(const OdometrySnapshot& odometry) const {
+    return map_from_odometry_.apply(odometry);
+  }
+  int corrections() const { return corrections_; }
 
  private:
   void replan(RoutePoint from, RoutePoint goal, std::string& event);
@@ -62,6 +86,9 @@ class RouteGuide {
   Route route_;
   int64_t planned_ns_ = INT64_MIN;
   int last_try_ = 1;  // which try found the last route: 1 normal, 2 tight, 3 through walls, 0 none
+  std::vector<MapReading> pending_;  // with `localize`: this period's readings, not drawn yet
+  MapFromOdometry map_from_odometry_;
+  int corrections_ = 0;
 };
 
 }  // namespace pmesh::fuzzy

@@ -25,7 +25,15 @@ void SonarMap::add(int ix, int iy, double step) {
 }
 
 int SonarMap::integrate(const SonarSnapshot& sonar, const OdometrySnapshot& pose) {
-  int drawn = 0;
+  const std::vector<MapReading> readings = new_readings(sonar, pose);
+  for (const MapReading& r : readings)
+    draw(r);
+  return static_cast<int>(readings.size());
+}
+
+std::vector<MapReading> SonarMap::new_readings(const SonarSnapshot& sonar,
+                                               const OdometrySnapshot& pose) {
+  std::vector<MapReading> out;
   const double cos_t = std::cos(pose.theta_rad), sin_t = std::sin(pose.theta_rad);
   const double half_beam = drawn_half_beam_rad(sonar);
   for (const SonarRange& r : sonar.readings) {
@@ -35,17 +43,15 @@ int SonarMap::integrate(const SonarSnapshot& sonar, const OdometrySnapshot& pose
     if (static_cast<size_t>(r.index) >= drawn_fired_ns_.size())
       drawn_fired_ns_.resize(static_cast<size_t>(r.index) + 1, INT64_MIN);
     const int64_t fired_ns = sonar.stamp_ns - static_cast<int64_t>(r.age_s * 1e9);
-    // The same reading comes again in the next scans, a little older: draw it once. (1 ms of
+    // The same reading comes again in the next scans, a little older: take it once. (1 ms of
     // slack for the age's rounding.)
     if (fired_ns <= drawn_fired_ns_[r.index] + 1'000'000) continue;
     drawn_fired_ns_[r.index] = fired_ns;
-    const double x = pose.x_m + cos_t * r.x_m - sin_t * r.y_m;
-    const double y = pose.y_m + sin_t * r.x_m + cos_t * r.y_m;
-    draw_reading(x, y, pose.theta_rad + r.heading_rad, half_beam, r.range_m,
-                 r.echo && r.range_m < sonar.max_range_m);
-    ++drawn;
+    out.push_back({pose.x_m + cos_t * r.x_m - sin_t * r.y_m,
+                   pose.y_m + sin_t * r.x_m + cos_t * r.y_m, pose.theta_rad + r.heading_rad,
+                   half_beam, r.range_m, r.echo && r.range_m < sonar.max_range_m});
   }
-  return drawn;
+  return out;
 }
 
 bool SonarMap::explaining_cell(double x_m, double y_m, double heading_rad, double half_beam_rad,

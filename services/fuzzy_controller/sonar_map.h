@@ -54,6 +54,14 @@ struct MapPoint {
   double x_m = 0, y_m = 0;  // odometry frame
 };
 
+// One sonar reading as the map draws it: a cone from (x, y) along heading, in the map's frame.
+struct MapReading {
+  double x_m = 0, y_m = 0, heading_rad = 0;
+  double half_beam_rad = 0;
+  double range_m = 0;
+  bool echo = false;  // false: nothing within range (free space up to range_m)
+};
+
 // The cone the map draws a scan's readings as: half its beam width, or a narrow 10 degrees from a
 // sender that gives none (which claims less free space than assuming the P3-AT's 30).
 inline double drawn_half_beam_rad(const SonarSnapshot& sonar) {
@@ -67,6 +75,12 @@ class SonarMap {
   // Draws the scan's readings that fired since the last call, from the robot at `pose`.
   // Returns how many were drawn.
   int integrate(const SonarSnapshot& sonar, const OdometrySnapshot& pose);
+  // integrate's two halves: the scan's readings that fired since the last call, as seen from
+  // `pose` (each is returned once), and drawing one.
+  std::vector<MapReading> new_readings(const SonarSnapshot& sonar, const OdometrySnapshot& pose);
+  void draw(const MapReading& r) {
+    draw_reading(r.x_m, r.y_m, r.heading_rad, r.half_beam_rad, r.range_m, r.echo);
+  }
 
   int size() const { return size_; }  // cells per side
   double cell_m() const { return config_.cell_m; }

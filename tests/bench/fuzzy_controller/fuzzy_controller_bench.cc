@@ -21,6 +21,7 @@
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
 #include "services/fuzzy_controller/controller_core.h"
+#include "services/fuzzy_controller/map_matcher.h"
 #include "services/fuzzy_controller/route_follower.h"
 #include "services/fuzzy_controller/route_planner.h"
 #include "services/fuzzy_controller/turn_clearance.h"
@@ -133,6 +134,42 @@ void BM_RouteFollowStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RouteFollowStep)->Unit(benchmark::kMicrosecond);
+
+// One --map-localize match: 24 readings (half a second of the ring) against a corridor's walls
+// 1.2 m either side and 2 m ahead, at the default offsets.
+void BM_MapMatch(benchmark::State& state) {
+  SonarMap map;
+  for (double t = -3; t <= 3; t += 0.05) {
+    int ix, iy;
+    if (map.cell_of(t, 1.25, ix, iy)) map.set_log_odds(ix, iy, 3);
+    if (map.cell_of(t, -1.25, ix, iy)) map.set_log_odds(ix, iy, 3);
+    if (map.cell_of(2.05, t, ix, iy)) map.set_log_odds(ix, iy, 3);
+  }
+  // Each reading the nearest wall in its 30-degree cone (7 rays), from a robot 5 cm left of the
+  // corridor's middle, where the map has it: the matcher should find nothing to correct.
+  std::vector<MapReading> readings;
+  for (int k = 0; k < 24; ++k) {
+    const double heading = (k % 16) * 2 * M_PI / 16;
+    const double x = 0.2 * std::cos(heading), y = 0.05 + 0.2 * std::sin(heading);
+    double range = 5;
+    for (int ray = -3; ray <= 3; ++ray) {
+      const double a = heading + ray * 5 * M_PI / 180;
+      const double c = std::cos(a), sn = std::sin(a);
+      if (sn > 1e-9) range = std::min(range, (1.25 - y) / sn);
+      if (sn < -1e-9) range = std::min(range, (-1.25 - y) / sn);
+      if (c > 1e-9) range = std::min(range, (2.05 - x) / c);
+    }
+    readings.push_back({x, y, heading, 15 * M_PI / 180, range, range < 5});
+  }
+  double score = 0;
+  for (auto _ : state) {
+    const MatchResult m = match_to_map(map, readings, {0, 0.0, 0.05, 0.0});
+    score = m.score_best;
+    benchmark::DoNotOptimize(m.dy_m);
+  }
+  state.counters["best_fit"] = score;
+}
+BENCHMARK(BM_MapMatch)->Unit(benchmark::kMicrosecond);
 
 void BM_ScanToCommandThroughDds(benchmark::State& state) {
   const std::string robot = "fuzzy-bench";
