@@ -1,12 +1,12 @@
 // EchoPoint: where an echo of the scan lies, in the robot frame, for the route follower's path
 // check. A sonar says only how far the nearest thing in its 30-degree cone is, not where in the
-// cone. On the beam's axis is the only guess without a map; but at a doorway the frame at a
-// cone's edge is then put in the middle of the way, and the follower
-// hands a 0.78 m doorway it is lined up with back to the rule base, which turns away from it
-// (the benchmark's doorways_22: 60 s in front of the last door). With goal mode's sonar map, an
-// echo the map explains (a drawn obstacle cell on its arc, SonarMap::explanation) is put on that
-// cell instead. What is not drawn yet (a person stepping in) stays on the axis, and the emergency
-// stop and the turn clearance still act on the measured ranges. No DDS.
+// cone. On the beam's axis is the only guess without a map; but with the robot off a doorway's
+// middle, the frame at a cone's edge is then put in the body's path, and the follower hands the
+// doorway back to the rule base, which turns away from it (the benchmark's doorways_22: 60 s in
+// front of a 0.78 m door). With goal mode's sonar map, an echo the map explains (a drawn
+// obstacle cell on its arc, SonarMap::explanation) is put on that cell instead. What is not drawn
+// yet (a person stepping in) stays on the axis, and the emergency stop and the turn clearance
+// still act on the measured ranges. No DDS.
 #pragma once
 
 #include <vector>

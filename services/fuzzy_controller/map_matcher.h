@@ -23,20 +23,21 @@
 namespace pmesh::fuzzy {
 
 struct MapMatchConfig {
-  double search_m = 0.09;  // offsets tried up to this far each way in x and y
+  double search_m = 0.09;  // offsets tried up to this far each way (sideways, or in x and y)
   double step_m = 0.03;    // in steps of this
   // Sideways only: the offsets lie along the robot's left-right axis. The wheels' forward travel
-  // is good to 0.1 %, and a first version that shifted in x and y too pulled the pose back along
-  // its way by 0.15-0.6 m over a run: a wall first seen at a slant is drawn in front of itself
-  // (the echo from the cone's edge goes on its axis), and most such walls lie ahead.
+  // is good to 0.1 %, and in 11 of 12 trial runs a first version that shifted in x and y too
+  // ended with its correction pointing back along the way, by up to 0.8 m: a wall first seen at
+  // a slant is drawn in front of itself (the echo from the cone's edge goes on its axis), and
+  // most such walls lie ahead.
   bool sideways_only = true;
   // Turns tried up to this each way (about the robot). 0: the heading is the odometry's, which
   // the gyro keeps good to a few hundredths of a radian; turning as well drifted the heading by
   // 0.03-0.15 rad in the trials.
   double search_rad = 0.0;
   double step_rad = 0.01;
-  double hit_band_m = 0.1;     // an obstacle cell this near the echo's range explains it
-  double miss_margin_m = 0.2;  // one this far inside the free part contradicts it
+  double hit_band_m = 0.1;     // the fit falls from 1 at the echo's range to 0 this far off
+  double miss_margin_m = 0.2;  // a reading without an echo is contradicted this far inside
   double gain = 0.3;           // the share of the best offset applied (the next match refines)
   int min_readings = 12;       // fewer readings to try: no match (too little to go on)
   double min_advantage = 2;    // the best offset must fit by this much more than none

@@ -343,6 +343,26 @@ TEST(FuzzyControllerDds, RouteSettingsWithoutTheirModeAreRefused) {
   EXPECT_NE(inverted.err.find("--follow-max-hand-back 5 is below --follow-hand-back 10"),
             std::string::npos)
       << inverted.err;
+  const auto localize_alone =
+      testing::run_program({fc, "--map-localize", "--goal", "2,0", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(localize_alone.exit_code, 2);
+  EXPECT_NE(localize_alone.err.find("--map-localize needs --plan-route"), std::string::npos)
+      << localize_alone.err;
+  const auto dump_alone = testing::run_program(
+      {fc, "--map-dump", "/tmp", "--goal", "2,0", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(dump_alone.exit_code, 2);
+  EXPECT_NE(dump_alone.err.find("need --plan-route"), std::string::npos) << dump_alone.err;
+  const auto dump_nowhere =
+      testing::run_program({fc, "--map-dump", "/nonexistent-map-dir", "--goal", "2,0",
+                            "--plan-route", "--eval", "1", "1", "1"},
+                           30s);
+  EXPECT_NE(dump_nowhere.exit_code, 0);
+  EXPECT_NE(dump_nowhere.err.find("/nonexistent-map-dir"), std::string::npos) << dump_nowhere.err;
+  const auto every_alone = testing::run_program(
+      {fc, "--map-dump-every", "2", "--goal", "2,0", "--plan-route", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(every_alone.exit_code, 2);
+  EXPECT_NE(every_alone.err.find("--map-dump-every needs --map-dump DIR"), std::string::npos)
+      << every_alone.err;
 }
 
 }  // namespace
