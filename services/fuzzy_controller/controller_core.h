@@ -148,7 +148,8 @@ class ControllerCore {
   const ControllerConfig& config() const { return config_; }
   // Goal mode with a planned route: the guide (its map and route), for pictures; else null.
   const RouteGuide* route_guide() const { return route_ ? &*route_ : nullptr; }
-  // Goal mode: the latest odometry pose, if any came.
+  // Goal mode: the latest pose in the map's frame (the odometry's, less the drift --map-localize
+  // found), if any came.
   std::optional<OdometrySnapshot> pose() const {
     return goal_ ? goal_->pose() : std::optional<OdometrySnapshot>{};
   }

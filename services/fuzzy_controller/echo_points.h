@@ -26,8 +26,8 @@ struct EchoPoint {
 // Every fresh echo (fresh_echo with max_age_s) on its beam's axis at its range.
 std::vector<EchoPoint> axis_echo_points(const SonarSnapshot& sonar, double max_age_s);
 
-// The same echoes, each where `map` explains it as seen from the robot at `pose` (odometry
-// frame, the map's), else on its axis.
+// The same echoes, each where `map` explains it as seen from the robot at `pose` (in the map's
+// frame, as the map was drawn), else on its axis.
 std::vector<EchoPoint> map_echo_points(const SonarSnapshot& sonar, double max_age_s,
                                        const SonarMap& map, const OdometrySnapshot& pose);
 

@@ -174,9 +174,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   bool map_localize = false;
   app.add_flag("--map-localize", map_localize,
-               "goal mode with --plan-route: correct the odometry's drift by trying each half "
-               "second's sonar readings against the map at small offsets of the pose (off by "
-               "default; see the README)");
+               "goal mode with --plan-route: correct the odometry's sideways drift by trying each "
+               "half second's sonar readings against the map at sideways offsets of the pose (off "
+               "by default; see the README)");
   bool follow_route = false;
   app.add_flag("--follow-route", follow_route,
                "goal mode with --plan-route: drive along the route while no echo lies in the "

@@ -26,10 +26,10 @@ struct MapMatchConfig {
   double search_m = 0.09;  // offsets tried up to this far each way (sideways, or in x and y)
   double step_m = 0.03;    // in steps of this
   // Sideways only: the offsets lie along the robot's left-right axis. The wheels' forward travel
-  // is good to 0.1 %, and in 11 of 12 trial runs a first version that shifted in x and y too
-  // ended with its correction pointing back along the way, by up to 0.8 m: a wall first seen at
-  // a slant is drawn in front of itself (the echo from the cone's edge goes on its axis), and
-  // most such walls lie ahead.
+  // is good to 0.1 %, and versions that shifted in x and y too ended with their correction
+  // pointing back along the way in 11 of 12 trial runs, by up to 0.8 m: a wall first seen at a
+  // slant is drawn in front of itself (the echo from the cone's edge goes on its axis), and most
+  // such walls lie ahead.
   bool sideways_only = true;
   // Turns tried up to this each way (about the robot). 0: the heading is the odometry's, which
   // the gyro keeps good to a few hundredths of a radian; turning as well drifted the heading by
