@@ -156,13 +156,14 @@ void FuzzyControllerService::dump_map(const std::string& name) {
   const RouteGuide* guide = core_.route_guide();
   if (config_.map_dump_dir.empty() || guide == nullptr || dump_failed_) return;
   MapImageContent content;
+  content.pose = core_.pose();
+  if (!content.pose) return;  // nothing seen yet: the first picture waits for a pose
   content.map = &guide->map();
   content.route = &guide->route();
-  content.pose = core_.pose();
   if (config_.controller.goal)
     content.goal = RoutePoint{config_.controller.goal->x_m, config_.controller.goal->y_m};
   const std::string error = write_map_image(content, config_.map_dump_dir + "/" + name);
-  if (!error.empty() && error != "nothing drawn yet") {
+  if (!error.empty()) {
     spdlog::warn("--map-dump: {}; no more map pictures this run", error);
     dump_failed_ = true;
   }

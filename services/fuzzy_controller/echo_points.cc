@@ -23,15 +23,13 @@ std::vector<EchoPoint> map_echo_points(const SonarSnapshot& sonar, double max_ag
                                        const SonarMap& map, const OdometrySnapshot& pose) {
   std::vector<EchoPoint> points;
   const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
-  const double half_beam = drawn_half_beam_rad(sonar);
   for (const SonarRange& r : sonar.readings) {
     if (!fresh_echo(r, sonar, max_age_s)) continue;
     EchoPoint p = on_axis(r);
-    // The transducer in the map's frame, as SonarMap::integrate draws it.
-    const double tx = pose.x_m + c * r.x_m - s * r.y_m;
-    const double ty = pose.y_m + s * r.x_m + c * r.y_m;
+    // The reading as the map draws it.
+    const MapReading m = reading_in_map(r, sonar, pose);
     if (const std::optional<MapPoint> cell =
-            map.explanation(tx, ty, pose.theta_rad + r.heading_rad, half_beam, r.range_m)) {
+            map.explanation(m.x_m, m.y_m, m.heading_rad, m.half_beam_rad, m.range_m)) {
       // Back into the robot frame.
       const double dx = cell->x_m - pose.x_m, dy = cell->y_m - pose.y_m;
       p.x_m = c * dx + s * dy;

@@ -55,24 +55,20 @@ std::string write_map_image(const MapImageContent& content, const std::string& p
   const int width = box.x1 - box.x0 + 1, height = box.y1 - box.y0 + 1;
 
   std::vector<Rgb> pixels(static_cast<size_t>(width) * height);
-  // Image rows go down, the map's y goes up.
-  auto at = [&](int ix, int iy) -> Rgb* {
-    if (ix < box.x0 || ix > box.x1 || iy < box.y0 || iy > box.y1) return nullptr;
-    return &pixels[static_cast<size_t>(box.y1 - iy) * width + (ix - box.x0)];
+  // A cell's pixel: image rows go down, the map's y goes up.
+  auto pixel = [&](int ix, int iy) -> Rgb& {
+    return pixels[static_cast<size_t>(box.y1 - iy) * width + (ix - box.x0)];
   };
   const auto clamp = static_cast<float>(map.config().clamp);
   for (int iy = box.y0; iy <= box.y1; ++iy)
-    for (int ix = box.x0; ix <= box.x1; ++ix) {
-      Rgb c = shade(map.log_odds(ix, iy), clamp);
-      if (map.occupied(ix, iy)) c = {0, 0, 0};
-      pixels[static_cast<size_t>(box.y1 - iy) * width + (ix - box.x0)] = c;
-    }
+    for (int ix = box.x0; ix <= box.x1; ++ix)
+      pixel(ix, iy) = map.occupied(ix, iy) ? Rgb{0, 0, 0} : shade(map.log_odds(ix, iy), clamp);
   auto mark = [&](double x, double y, Rgb c, int radius) {
     int cx, cy;
     if (!map.cell_of(x, y, cx, cy)) return;
-    for (int dy = -radius; dy <= radius; ++dy)
-      for (int dx = -radius; dx <= radius; ++dx)
-        if (Rgb* p = at(cx + dx, cy + dy)) *p = c;
+    for (int iy = std::max(box.y0, cy - radius); iy <= std::min(box.y1, cy + radius); ++iy)
+      for (int ix = std::max(box.x0, cx - radius); ix <= std::min(box.x1, cx + radius); ++ix)
+        pixel(ix, iy) = c;
   };
   if (has_route)
     for (const RoutePoint& p : content.route->points)

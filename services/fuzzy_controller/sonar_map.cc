@@ -31,11 +31,20 @@ int SonarMap::integrate(const SonarSnapshot& sonar, const OdometrySnapshot& pose
   return static_cast<int>(readings.size());
 }
 
+MapReading reading_in_map(const SonarRange& r, const SonarSnapshot& sonar,
+                          const OdometrySnapshot& pose) {
+  const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
+  return {pose.x_m + c * r.x_m - s * r.y_m,
+          pose.y_m + s * r.x_m + c * r.y_m,
+          pose.theta_rad + r.heading_rad,
+          drawn_half_beam_rad(sonar),
+          r.range_m,
+          r.echo && r.range_m < sonar.max_range_m};
+}
+
 std::vector<MapReading> SonarMap::new_readings(const SonarSnapshot& sonar,
                                                const OdometrySnapshot& pose) {
   std::vector<MapReading> out;
-  const double cos_t = std::cos(pose.theta_rad), sin_t = std::sin(pose.theta_rad);
-  const double half_beam = drawn_half_beam_rad(sonar);
   for (const SonarRange& r : sonar.readings) {
     if (!fresh_reading(r, config_.max_reading_age_s)) continue;
     if (!(r.range_m > 0) || !std::isfinite(r.range_m)) continue;
@@ -47,9 +56,7 @@ std::vector<MapReading> SonarMap::new_readings(const SonarSnapshot& sonar,
     // slack for the age's rounding.)
     if (fired_ns <= drawn_fired_ns_[r.index] + 1'000'000) continue;
     drawn_fired_ns_[r.index] = fired_ns;
-    out.push_back({pose.x_m + cos_t * r.x_m - sin_t * r.y_m,
-                   pose.y_m + sin_t * r.x_m + cos_t * r.y_m, pose.theta_rad + r.heading_rad,
-                   half_beam, r.range_m, r.echo && r.range_m < sonar.max_range_m});
+    out.push_back(reading_in_map(r, sonar, pose));
   }
   return out;
 }

@@ -68,6 +68,12 @@ inline double drawn_half_beam_rad(const SonarSnapshot& sonar) {
   return sonar.beam_width_rad > 0 ? sonar.beam_width_rad / 2 : 0.087;
 }
 
+// One reading of `sonar` as the map draws it, from the robot at `pose` (the map's frame): its
+// transducer turned and moved into that frame, with the drawn cone. The map and the follower's
+// echo placement both see readings through this.
+MapReading reading_in_map(const SonarRange& r, const SonarSnapshot& sonar,
+                          const OdometrySnapshot& pose);
+
 class SonarMap {
  public:
   explicit SonarMap(SonarMapConfig config = {});

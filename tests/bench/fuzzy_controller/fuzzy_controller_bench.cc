@@ -21,6 +21,7 @@
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
 #include "services/fuzzy_controller/controller_core.h"
+#include "services/fuzzy_controller/echo_points.h"
 #include "services/fuzzy_controller/map_matcher.h"
 #include "services/fuzzy_controller/route_follower.h"
 #include "services/fuzzy_controller/route_planner.h"
@@ -170,6 +171,24 @@ void BM_MapMatch(benchmark::State& state) {
   state.counters["best_fit"] = score;
 }
 BENCHMARK(BM_MapMatch)->Unit(benchmark::kMicrosecond);
+
+// The follower's echo placement with a map (map_echo_points, each --follow-route step): sixteen
+// echoes at 2.0-3.5 m in a corridor 4.1 m wide with a wall 3 m ahead.
+void BM_MapEchoPoints(benchmark::State& state) {
+  SonarMap map;
+  for (double t = -6; t <= 6; t += 0.05) {
+    int ix, iy;
+    if (map.cell_of(t, 2.05, ix, iy)) map.set_log_odds(ix, iy, 3);
+    if (map.cell_of(t, -2.05, ix, iy)) map.set_log_odds(ix, iy, 3);
+    if (map.cell_of(3.05, t, ix, iy)) map.set_log_odds(ix, iy, 3);
+  }
+  const SonarSnapshot scan = ring_scan([](int s) { return 2.0 + 0.1 * s; });
+  for (auto _ : state) {
+    auto p = map_echo_points(scan, 1.0, map, {0, 0, 0, 0});
+    benchmark::DoNotOptimize(p.data());
+  }
+}
+BENCHMARK(BM_MapEchoPoints)->Unit(benchmark::kMicrosecond);
 
 void BM_ScanToCommandThroughDds(benchmark::State& state) {
   const std::string robot = "fuzzy-bench";
