@@ -32,7 +32,8 @@
 namespace pmesh::fuzzy {
 
 struct RouteFollowConfig {
-  double cruise_mps = 0.3;         // forward speed with the waypoint straight ahead, way open
+  double cruise_mps = 0.35;        // forward speed with the waypoint straight ahead, way open: the
+                                   // published rule base's cruise
   double slow_gain = 0.6;          // forward speed at most this times (front - stop_front_m)
   double stop_front_m = 0.25;      // the emergency stop's distance (the core sets it)
   double heading_gain_mps = 0.3;   // turn speed (per wheel) per radian off the waypoint
