@@ -37,7 +37,11 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
     c.max_reading_age_s = config_.fusion.max_reading_age_s;
     follower_.emplace(c);
   }
-  if (config_.turn_clearance || config_.back_off_from_emergency) {
+  if (config_.crossing && !config_.goal)
+    throw std::invalid_argument("the crossing guard needs goal mode (its odometry pose)");
+  if (config_.crossing) crossing_.emplace(*config_.crossing);
+  // The crossing guard backs off only with the rear clear, which the turn clearance checks.
+  if (config_.turn_clearance || config_.back_off_from_emergency || config_.crossing) {
     TurnClearanceConfig c = config_.turn_clearance.value_or(TurnClearanceConfig{});
     c.max_reading_age_s = config_.fusion.max_reading_age_s;
     turn_clearance_.emplace(c);
@@ -171,6 +175,7 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
   }
   d.left_mps = d.fuzzy_left_mps;
   d.right_mps = d.fuzzy_right_mps;
+  if (guard_crossing(d, sonar, now_ns)) return d;
   if (follow_route(d, sonar, now_ns)) return d;
   if (wait_for_clear(d, now_ns)) return d;
   apply_turn_hold(d, sonar);
@@ -210,6 +215,32 @@ void ControllerCore::apply_turn_clearance(Decision& d, const SonarSnapshot& sona
       d.reason += "; boxed in (no turn clear, no room to move): standing";
       return;
   }
+}
+
+bool ControllerCore::guard_crossing(Decision& d, const SonarSnapshot& sonar, int64_t now_ns) {
+  // Goal mode: step() has returned already when the pose was stale.
+  if (!crossing_ || !odometry_) return false;
+  // The way on: the route some metres ahead (the waypoint is near, and swings round every box).
+  double way_bearing = d.goal_bearing_input_rad;
+  const std::optional<OdometrySnapshot> pose = goal_->pose();
+  if (route_ && pose && route_->route().found) {
+    const RoutePoint p = route_->point_along(*pose, config_.crossing->way_ahead_m,
+                                             {goal_->config().x_m, goal_->config().y_m});
+    way_bearing = std::remainder(std::atan2(p.y_m - pose->y_m, p.x_m - pose->x_m) - pose->theta_rad,
+                                 2 * M_PI);
+  }
+  const std::optional<GuardCommand> g =
+      crossing_->step(sonar, *odometry_, way_bearing, turn_clearance_->rear_clear(sonar), now_ns);
+  if (!crossing_->event().empty())
+    d.goal_event += (d.goal_event.empty() ? "" : "; ") + crossing_->event();
+  if (!g) return false;
+  d.left_mps = g->left_mps;
+  d.right_mps = g->right_mps;
+  d.reason += "; " + g->reason;
+  // The turn hold's and the wait's blockages end: the guard decides while it acts.
+  held_turn_ = 0;
+  blocked_since_ns_ = -1;
+  return true;
 }
 
 bool ControllerCore::follow_route(Decision& d, const SonarSnapshot& sonar, int64_t now_ns) {

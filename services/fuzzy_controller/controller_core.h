@@ -21,7 +21,8 @@
 // following (BoundaryFollower) or planned route (RouteGuide), which only change the rule base's
 // goal_bearing input, and driving along that route while its way is clear (RouteFollower); the
 // turn clearance (TurnClearance), which checks every tight turn against
-// the whole sonar ring last; backing off from an emergency stop with the rear clear.
+// the whole sonar ring last; backing off from an emergency stop with the rear clear; waiting for
+// a mover to cross the path (CrossingGuard), which takes the wheels before all of these.
 #pragma once
 
 #include <optional>
@@ -29,6 +30,7 @@
 #include <vector>
 
 #include "services/fuzzy_controller/boundary_follower.h"
+#include "services/fuzzy_controller/crossing_guard.h"
 #include "services/fuzzy_controller/fuzzy_engine.h"
 #include "services/fuzzy_controller/goal_tracker.h"
 #include "services/fuzzy_controller/input_fusion.h"
@@ -98,6 +100,9 @@ struct ControllerConfig {
   // the rear sonars read clear, instead of standing until something moves (the published stop
   // holds still, which leaves a robot that came too near a wall stuck there).
   bool back_off_from_emergency = false;
+  // Goal mode only, off unless given: stop and look at an echo that appears in the path, and wait
+  // for a mover to cross before driving on (CrossingGuard).
+  std::optional<CrossingGuardConfig> crossing;
 };
 
 struct Decision {
@@ -170,10 +175,12 @@ class ControllerCore {
   std::optional<RouteGuide> route_;           // goal mode with config_.route
   std::optional<RouteFollower> follower_;     // goal mode with config_.follow_route
   std::optional<TurnClearance> turn_clearance_;
+  std::optional<CrossingGuard> crossing_;     // goal mode with config_.crossing
   std::optional<OdometrySnapshot> odometry_;  // the latest pose as the odometry gave it
   int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
   bool wait_for_clear(Decision& d, int64_t now_ns);
   bool follow_route(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
+  bool guard_crossing(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
 
   int64_t blocked_since_ns_ = -1;  // goal-mode wait: when this blockage began; -1 none
   int held_turn_ = 0;  // the committed direction while blocked: +1 left, -1 right, 0 none

@@ -217,6 +217,17 @@ int main(int argc, char** argv) {
   app.add_flag("--back-off", config.controller.back_off_from_emergency,
                "stopped by the emergency stop, back off slowly while the rear sonars read clear "
                "(off by default: the published emergency stop stands still)");
+  bool crossing_guard = false;
+  app.add_flag("--crossing-guard", crossing_guard,
+               "goal mode: when an echo appears in the path, stand and look whether it moves; wait "
+               "for a mover to cross, stepping aside for room, then cross behind it (off by "
+               "default: the published controller treats every echo alike)");
+  pmesh::fuzzy::CrossingGuardConfig crossing;
+  app.add_option("--crossing-walker-speed", crossing.walker_mps,
+                 "with --crossing-guard: the speed a mover is assumed to walk at when the guard "
+                 "reckons whether there is time to cross behind it, m/s")
+      ->check(checked(Range::closed(0.1, 3, "m/s")))
+      ->capture_default_str();
   app.add_option("--side-scale", config.controller.side_scale,
                  "multiply left_front and right_front by this before the rule base (1: the "
                  "published controller; above 1 it passes nearer obstacles, into narrower gaps)")
@@ -289,6 +300,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (follow_route) config.controller.follow_route = follow;
+  if (!crossing_guard && app.count("--crossing-walker-speed") > 0) {
+    std::fprintf(stderr, "fuzzy-controller: --crossing-walker-speed needs --crossing-guard\n");
+    return 2;
+  }
+  if (crossing_guard && goal.empty()) {
+    std::fprintf(stderr, "fuzzy-controller: --crossing-guard needs --goal X,Y (goal mode)\n");
+    return 2;
+  }
+  if (crossing_guard) config.controller.crossing = crossing;
   if (turn_clearance) config.controller.turn_clearance = pmesh::fuzzy::TurnClearanceConfig{};
   if (!goal.empty()) {
     pmesh::fuzzy::GoalConfig g;

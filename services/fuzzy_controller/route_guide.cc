@@ -43,6 +43,28 @@ void RouteGuide::replan(RoutePoint from, RoutePoint goal, std::string& event) {
   last_try_ = found_by;
 }
 
+RoutePoint RouteGuide::point_along(const OdometrySnapshot& pose, double ahead_m, RoutePoint goal,
+                                   size_t* nearest_index, double* nearest_m) const {
+  if (!route_.found || route_.points.empty()) return goal;
+  // From the route's point nearest the robot, walk ahead_m along it.
+  const auto& pts = route_.points;
+  size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < pts.size(); ++k) {
+    const double d = std::hypot(pts[k].x_m - pose.x_m, pts[k].y_m - pose.y_m);
+    if (d < best) best = d, nearest = k;
+  }
+  if (nearest_index) *nearest_index = nearest;
+  if (nearest_m) *nearest_m = best;
+  double walked = 0;
+  size_t k = nearest;
+  while (k + 1 < pts.size() && walked < ahead_m) {
+    walked += std::hypot(pts[k + 1].x_m - pts[k].x_m, pts[k + 1].y_m - pts[k].y_m);
+    ++k;
+  }
+  return k + 1 < pts.size() ? pts[k] : goal;
+}
+
 RouteStep RouteGuide::step(const SonarSnapshot& sonar, const OdometrySnapshot& pose_in_map,
                            RoutePoint goal, int64_t now_ns) {
   OdometrySnapshot pose = pose_in_map;
@@ -81,21 +103,10 @@ RouteStep RouteGuide::step(const SonarSnapshot& sonar, const OdometrySnapshot& p
   }
   s.waypoint = goal;
   if (route_.found && !route_.points.empty()) {
-    // From the route's point nearest the robot, walk lookahead_m along it.
     const auto& pts = route_.points;
     size_t nearest = 0;
     double best = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k < pts.size(); ++k) {
-      const double d = std::hypot(pts[k].x_m - pose.x_m, pts[k].y_m - pose.y_m);
-      if (d < best) best = d, nearest = k;
-    }
-    double walked = 0;
-    size_t k = nearest;
-    while (k + 1 < pts.size() && walked < config_.lookahead_m) {
-      walked += std::hypot(pts[k + 1].x_m - pts[k].x_m, pts[k + 1].y_m - pts[k].y_m);
-      ++k;
-    }
-    s.waypoint = k + 1 < pts.size() ? pts[k] : goal;
+    s.waypoint = point_along(pose, config_.lookahead_m, goal, &nearest, &best);
     s.on_route = true;
     s.through_wall = last_try_ == 3;
     double left = best;

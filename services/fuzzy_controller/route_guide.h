@@ -67,6 +67,11 @@ class RouteGuide {
   RouteStep step(const SonarSnapshot& sonar, const OdometrySnapshot& pose, RoutePoint goal,
                  int64_t now_ns);
 
+  // The point `ahead_m` along the route from its point nearest `pose` (the map's frame), or the
+  // goal when the route ends sooner or there is none; with that nearest point's index and distance.
+  RoutePoint point_along(const OdometrySnapshot& pose, double ahead_m, RoutePoint goal,
+                         size_t* nearest_index = nullptr, double* nearest_m = nullptr) const;
+
   const SonarMap& map() const { return map_; }
   SonarMap& map() { return map_; }  // tests draw on it
   const Route& route() const { return route_; }

@@ -48,14 +48,7 @@ std::vector<MapReading> SonarMap::new_readings(const SonarSnapshot& sonar,
   for (const SonarRange& r : sonar.readings) {
     if (!fresh_reading(r, config_.max_reading_age_s)) continue;
     if (!(r.range_m > 0) || !std::isfinite(r.range_m)) continue;
-    if (r.index < 0 || r.index > 255) continue;
-    if (static_cast<size_t>(r.index) >= drawn_fired_ns_.size())
-      drawn_fired_ns_.resize(static_cast<size_t>(r.index) + 1, INT64_MIN);
-    const int64_t fired_ns = sonar.stamp_ns - static_cast<int64_t>(r.age_s * 1e9);
-    // The same reading comes again in the next scans, a little older: take it once. (1 ms of
-    // slack for the age's rounding.)
-    if (fired_ns <= drawn_fired_ns_[r.index] + 1'000'000) continue;
-    drawn_fired_ns_[r.index] = fired_ns;
+    if (!drawn_.take(r, sonar)) continue;
     out.push_back(reading_in_map(r, sonar, pose));
   }
   return out;

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "services/fuzzy_controller/goal_tracker.h"
+#include "services/fuzzy_controller/new_firings.h"
 #include "services/fuzzy_controller/sensor_snapshot.h"
 
 namespace pmesh::fuzzy {
@@ -119,7 +120,7 @@ class SonarMap {
   SonarMapConfig config_;
   int size_ = 0;
   std::vector<float> cells_;
-  std::vector<int64_t> drawn_fired_ns_;  // per transducer: when its last drawn reading fired
+  NewFirings drawn_;  // the readings already drawn
 };
 
 }  // namespace pmesh::fuzzy

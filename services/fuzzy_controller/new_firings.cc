@@ -1,0 +1,15 @@
+#include "services/fuzzy_controller/new_firings.h"
+
+namespace pmesh::fuzzy {
+
+bool NewFirings::take(const SonarRange& r, const SonarSnapshot& sonar) {
+  if (r.index < 0 || r.index > 255) return false;
+  const auto index = static_cast<size_t>(r.index);
+  if (index >= fired_ns_.size()) fired_ns_.resize(index + 1, INT64_MIN);
+  const int64_t fired_ns = sonar.stamp_ns - static_cast<int64_t>(r.age_s * 1e9);
+  if (fired_ns <= fired_ns_[index] + 1'000'000) return false;
+  fired_ns_[index] = fired_ns;
+  return true;
+}
+
+}  // namespace pmesh::fuzzy
