@@ -217,6 +217,36 @@ void ControllerCore::apply_turn_clearance(Decision& d, const SonarSnapshot& sona
   }
 }
 
+std::vector<int> ControllerCore::echoes_on_route(const SonarSnapshot& sonar,
+                                                 const OdometrySnapshot& pose, double near_m,
+                                                 double ahead_m) const {
+  // The echoes where the map explains them (a wall drawn beside the route stays beside it).
+  const std::vector<EchoPoint> echoes =
+      map_echo_points(sonar, config_.fusion.max_reading_age_s, route_->map(), pose);
+  const std::vector<RoutePoint>& points = route_->route().points;
+  size_t from = 0;
+  double best = INFINITY;
+  for (size_t k = 0; k < points.size(); ++k) {
+    const double d = std::hypot(points[k].x_m - pose.x_m, points[k].y_m - pose.y_m);
+    if (d < best) best = d, from = k;
+  }
+  const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
+  std::vector<int> on;
+  for (const EchoPoint& e : echoes) {
+    const double x = pose.x_m + c * e.x_m - s * e.y_m, y = pose.y_m + s * e.x_m + c * e.y_m;
+    double walked = 0;
+    for (size_t k = from; k < points.size() && walked <= ahead_m; ++k) {
+      if (k > from)
+        walked += std::hypot(points[k].x_m - points[k - 1].x_m, points[k].y_m - points[k - 1].y_m);
+      if (std::hypot(points[k].x_m - x, points[k].y_m - y) <= near_m) {
+        on.push_back(e.sonar);
+        break;
+      }
+    }
+  }
+  return on;
+}
+
 bool ControllerCore::guard_crossing(Decision& d, const SonarSnapshot& sonar, int64_t now_ns) {
   // Goal mode: step() has returned already when the pose was stale.
   if (!crossing_ || !odometry_) return false;
@@ -229,8 +259,12 @@ bool ControllerCore::guard_crossing(Decision& d, const SonarSnapshot& sonar, int
     way_bearing = std::remainder(std::atan2(p.y_m - pose->y_m, p.x_m - pose->x_m) - pose->theta_rad,
                                  2 * M_PI);
   }
-  const std::optional<GuardCommand> g =
-      crossing_->step(sonar, *odometry_, way_bearing, turn_clearance_->rear_clear(sonar), now_ns);
+  std::optional<std::vector<int>> on_route;
+  if (route_ && pose && route_->route().found)
+    on_route =
+        echoes_on_route(sonar, *pose, config_.crossing->on_route_m, config_.crossing->way_ahead_m);
+  const std::optional<GuardCommand> g = crossing_->step(
+      sonar, *odometry_, way_bearing, turn_clearance_->rear_clear(sonar), now_ns, on_route);
   if (!crossing_->event().empty())
     d.goal_event += (d.goal_event.empty() ? "" : "; ") + crossing_->event();
   if (!g) return false;

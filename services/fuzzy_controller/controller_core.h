@@ -31,6 +31,7 @@
 
 #include "services/fuzzy_controller/boundary_follower.h"
 #include "services/fuzzy_controller/crossing_guard.h"
+#include "services/fuzzy_controller/echo_points.h"
 #include "services/fuzzy_controller/fuzzy_engine.h"
 #include "services/fuzzy_controller/goal_tracker.h"
 #include "services/fuzzy_controller/input_fusion.h"
@@ -181,6 +182,10 @@ class ControllerCore {
   bool wait_for_clear(Decision& d, int64_t now_ns);
   bool follow_route(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
   bool guard_crossing(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
+  // The transducers whose echo (placed where the map explains it) lies within near_m of the
+  // planned route's next ahead_m.
+  std::vector<int> echoes_on_route(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
+                                   double near_m, double ahead_m) const;
 
   int64_t blocked_since_ns_ = -1;  // goal-mode wait: when this blockage began; -1 none
   int held_turn_ = 0;  // the committed direction while blocked: +1 left, -1 right, 0 none

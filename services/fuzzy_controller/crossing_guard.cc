@@ -36,7 +36,8 @@ CrossingGuard::Frame CrossingGuard::in_anchor(const OdometrySnapshot& pose) cons
 std::optional<GuardCommand> CrossingGuard::step(const SonarSnapshot& sonar,
                                                 const OdometrySnapshot& pose,
                                                 double way_bearing_rad, bool rear_clear,
-                                                int64_t now_ns) {
+                                                int64_t now_ns,
+                                                const std::optional<std::vector<int>>& on_route) {
   if (last_pose_ && pose.stamp_ns > last_pose_->stamp_ns) {
     const double dt = static_cast<double>(pose.stamp_ns - last_pose_->stamp_ns) * 1e-9;
     const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
@@ -47,7 +48,7 @@ std::optional<GuardCommand> CrossingGuard::step(const SonarSnapshot& sonar,
   watch_.update(sonar, pose);
   switch (phase_) {
     case Phase::Idle:
-      return idle(sonar, pose, way_bearing_rad, now_ns);
+      return idle(sonar, pose, way_bearing_rad, now_ns, on_route);
     case Phase::Look:
       return look(sonar, pose, rear_clear, now_ns);
     case Phase::Wait:
@@ -60,10 +61,12 @@ std::optional<GuardCommand> CrossingGuard::step(const SonarSnapshot& sonar,
   return std::nullopt;
 }
 
-bool CrossingGuard::echo_in_path(const SonarSnapshot& sonar, double gap_m) const {
+bool CrossingGuard::echo_in_path(const SonarSnapshot& sonar, double gap_m,
+                                 const std::optional<std::vector<int>>& only) const {
   const double half_path = config_.half_width_m + config_.path_margin_m;
   for (const SonarRange& r : sonar.readings) {
     if (!contains(config_.middle_sonars, r.index)) continue;
+    if (only && !contains(*only, r.index)) continue;
     if (!fresh_echo(r, sonar, config_.watch.max_reading_age_s)) continue;
     double x, y;
     axis_point(r, r.range_m, x, y);
@@ -74,7 +77,8 @@ bool CrossingGuard::echo_in_path(const SonarSnapshot& sonar, double gap_m) const
 
 std::optional<GuardCommand> CrossingGuard::idle(const SonarSnapshot& sonar,
                                                 const OdometrySnapshot& pose,
-                                                double way_bearing_rad, int64_t now_ns) {
+                                                double way_bearing_rad, int64_t now_ns,
+                                                const std::optional<std::vector<int>>& on_route) {
   if (cooling_) {
     const double moved = std::hypot(pose.x_m - cooldown_from_.x_m, pose.y_m - cooldown_from_.y_m);
     const double turned =
@@ -82,7 +86,10 @@ std::optional<GuardCommand> CrossingGuard::idle(const SonarSnapshot& sonar,
     if (moved < config_.cooldown_m && turned < config_.cooldown_rad) return std::nullopt;
     cooling_ = false;
   }
-  if (speed_mps_ < config_.trigger_speed_mps || !echo_in_path(sonar, config_.trigger_gap_m))
+  // With a route, only an echo on it: the route keeps clear of what the map has drawn, so an echo
+  // on it is something new there; a wall beside a bend is the rest of the controller's.
+  if (speed_mps_ < config_.trigger_speed_mps ||
+      !echo_in_path(sonar, config_.trigger_gap_m, on_route))
     return std::nullopt;
   phase_ = Phase::Look;
   // The way on lies along the route: the lane is crossed, and stepped aside from, along it.

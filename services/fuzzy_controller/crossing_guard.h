@@ -5,9 +5,10 @@
 // 22 of 25 such corridors the robot was hit (mostly standing or creeping, its nose in the lane)
 // and shoved into the walls after, and 24 of the 25 goals were missed.
 //
-// So when an echo appears in the path ahead while the robot drives, the guard stops it and looks
-// (MotionWatch: a standing robot's sonars tell a mover from a wall). Nothing moved: the guard
-// hands the wheels back and stays quiet until the robot has moved on. Something moved:
+// So when an echo appears in the path ahead while the robot drives (with a planned route, one on
+// the route: a wall beside a bend is not), the guard stops it and looks (MotionWatch: a standing
+// robot's sonars tell a mover from a wall). Nothing moved: the guard hands the wheels back and
+// stays quiet until the robot has moved on. Something moved:
 //   - the robot keeps out of the mover's lane: it backs off while its front is within standoff_m
 //     of the nearest echo of the mover, and turns to face the way on (the route some metres on);
 //   - each of the mover's echoes is laid on its lane within the sonar's cone, which says where
@@ -39,6 +40,7 @@ struct CrossingGuardConfig {
   MotionWatchConfig watch;
   double trigger_gap_m = 1.0;      // an echo this near the front, in the path: stop and look
   double way_ahead_m = 2.0;        // the way on: the route this far ahead (the core reads it)
+  double on_route_m = 0.3;         // an echo this near the route ahead lies on it (the core)
   double path_margin_m = 0.1;      // the path: the body's width and this much each side
   double trigger_speed_mps = 0.1;  // only while driving at least this fast
   int look_readings = 5;           // readings of each front sonar, standing, before deciding
@@ -88,10 +90,12 @@ class CrossingGuard {
   explicit CrossingGuard(CrossingGuardConfig config = {});
 
   // One step: the scan, the odometry pose (any fixed frame), the bearing of the way on (the
-  // route's waypoint, or the goal) and whether the rear is clear for backing off. nullopt: the
-  // guard does not act, the rest of the controller decides.
+  // route's waypoint, or the goal) and whether the rear is clear for backing off; with a planned
+  // route, `on_route` names the transducers whose echo lies on it, and only those begin a look.
+  // nullopt: the guard does not act, the rest of the controller decides.
   std::optional<GuardCommand> step(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
-                                   double way_bearing_rad, bool rear_clear, int64_t now_ns);
+                                   double way_bearing_rad, bool rear_clear, int64_t now_ns,
+                                   const std::optional<std::vector<int>>& on_route = {});
 
   Phase phase() const { return phase_; }
   // What changed at the last step ("" nothing): a look begun, a mover seen, a crossing, the wheels
@@ -104,8 +108,10 @@ class CrossingGuard {
     double along_m = 0, across_m = 0, heading_rad = 0;
   };
   Frame in_anchor(const OdometrySnapshot& pose) const;
-  // A middle sonar's echo, on its axis, within the body's path and gap_m of the front.
-  bool echo_in_path(const SonarSnapshot& sonar, double gap_m) const;
+  // A middle sonar's echo, on its axis, within the body's path and gap_m of the front (of the
+  // transducers `only` names, when given).
+  bool echo_in_path(const SonarSnapshot& sonar, double gap_m,
+                    const std::optional<std::vector<int>>& only = {}) const;
   // The mover's echoes (occluded middle sonars, on their axes) kept in the odometry frame.
   void collect_lane_points(const SonarSnapshot& sonar, const OdometrySnapshot& pose);
   bool comes_this_way(const SonarSnapshot& sonar, const OdometrySnapshot& pose) const;
@@ -121,7 +127,8 @@ class CrossingGuard {
                                 double lane) const;
 
   std::optional<GuardCommand> idle(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
-                                   double way_bearing_rad, int64_t now_ns);
+                                   double way_bearing_rad, int64_t now_ns,
+                                   const std::optional<std::vector<int>>& on_route);
   std::optional<GuardCommand> look(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
                                    bool rear_clear, int64_t now_ns);
   std::optional<GuardCommand> wait(const SonarSnapshot& sonar, const OdometrySnapshot& pose,

@@ -189,6 +189,28 @@ TEST(CrossingGuard, AWallInThePathIsLookedAtAndHandedBack) {
   EXPECT_FALSE(guard.step(scan, {scan.stamp_ns, robot.x, 0, 0}, 0.0, true, scan.stamp_ns));
 }
 
+TEST(CrossingGuard, WithARouteOnlyAnEchoOnItIsLookedAt) {
+  // The core names the transducers whose echo lies on the planned route; a post the route goes
+  // round is beside it, and is left to the rest of the controller.
+  Corridor world;
+  world.posts.push_back({1.6, 0, 0.3});
+  for (const bool on_route : {false, true}) {
+    CrossingGuard guard;
+    Sonars sonars;
+    Robot robot;
+    bool looked = false;
+    for (double t = 0; t < 3; t += 0.1) {
+      const SonarSnapshot scan = sonars.sense(world, robot, t);
+      const std::vector<int> named = on_route ? std::vector<int>{2, 3, 4, 5} : std::vector<int>{};
+      const auto cmd =
+          guard.step(scan, {scan.stamp_ns, robot.x, 0, 0}, 0.0, true, scan.stamp_ns, named);
+      looked = looked || cmd.has_value();
+      if (!cmd) robot.x += 0.035;
+    }
+    EXPECT_EQ(looked, on_route);
+  }
+}
+
 TEST(CrossingGuard, AStandingRobotLooksAtNothing) {
   Corridor world;
   world.posts.push_back({0.9, 0, 0.3});
