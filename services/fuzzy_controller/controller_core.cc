@@ -224,12 +224,7 @@ std::vector<int> ControllerCore::echoes_on_route(const SonarSnapshot& sonar,
   const std::vector<EchoPoint> echoes =
       map_echo_points(sonar, config_.fusion.max_reading_age_s, route_->map(), pose);
   const std::vector<RoutePoint>& points = route_->route().points;
-  size_t from = 0;
-  double best = INFINITY;
-  for (size_t k = 0; k < points.size(); ++k) {
-    const double d = std::hypot(points[k].x_m - pose.x_m, points[k].y_m - pose.y_m);
-    if (d < best) best = d, from = k;
-  }
+  const size_t from = route_->nearest_point(pose).index;
   const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
   std::vector<int> on;
   for (const EchoPoint& e : echoes) {
@@ -252,17 +247,18 @@ bool ControllerCore::guard_crossing(Decision& d, const SonarSnapshot& sonar, int
   if (!crossing_ || !odometry_) return false;
   // The way on: the route some metres ahead (the waypoint is near, and swings round every box).
   double way_bearing = d.goal_bearing_input_rad;
+  std::optional<std::vector<int>> on_route;
   const std::optional<OdometrySnapshot> pose = goal_->pose();
   if (route_ && pose && route_->route().found) {
     const RoutePoint p = route_->point_along(*pose, config_.crossing->way_ahead_m,
                                              {goal_->config().x_m, goal_->config().y_m});
     way_bearing = std::remainder(std::atan2(p.y_m - pose->y_m, p.x_m - pose->x_m) - pose->theta_rad,
                                  2 * M_PI);
+    // Only an idle guard asks which echoes lie on the route (what may begin a look).
+    if (crossing_->phase() == CrossingGuard::Phase::Idle)
+      on_route = echoes_on_route(sonar, *pose, config_.crossing->on_route_m,
+                                 config_.crossing->way_ahead_m);
   }
-  std::optional<std::vector<int>> on_route;
-  if (route_ && pose && route_->route().found)
-    on_route =
-        echoes_on_route(sonar, *pose, config_.crossing->on_route_m, config_.crossing->way_ahead_m);
   const std::optional<GuardCommand> g = crossing_->step(
       sonar, *odometry_, way_bearing, turn_clearance_->rear_clear(sonar), now_ns, on_route);
   if (!crossing_->event().empty())

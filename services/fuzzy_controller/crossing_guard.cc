@@ -11,12 +11,6 @@ bool contains(const std::vector<int>& sonars, int k) {
   return std::find(sonars.begin(), sonars.end(), k) != sonars.end();
 }
 
-// Where a reading's echo lies on its beam's axis, in the robot frame.
-void axis_point(const SonarRange& r, double range_m, double& x_m, double& y_m) {
-  x_m = r.x_m + range_m * std::cos(r.heading_rad);
-  y_m = r.y_m + range_m * std::sin(r.heading_rad);
-}
-
 GuardCommand stand(std::string why) {
   return {0, 0, std::move(why)};
 }
@@ -68,8 +62,8 @@ bool CrossingGuard::echo_in_path(const SonarSnapshot& sonar, double gap_m,
     if (!contains(config_.middle_sonars, r.index)) continue;
     if (only && !contains(*only, r.index)) continue;
     if (!fresh_echo(r, sonar, config_.watch.max_reading_age_s)) continue;
-    double x, y;
-    axis_point(r, r.range_m, x, y);
+    const EchoPoint e = on_axis(r, r.range_m);
+    const double x = e.x_m, y = e.y_m;
     if (x > 0 && x - config_.half_length_m <= gap_m && std::abs(y) <= half_path) return true;
   }
   return false;
@@ -173,8 +167,8 @@ void CrossingGuard::collect_lane_points(const SonarSnapshot& sonar, const Odomet
   const double c = std::cos(pose.theta_rad), sn = std::sin(pose.theta_rad);
   for (const SonarRange& r : sonar.readings) {
     if (!contains(config_.middle_sonars, r.index) || !watch_.occluded(r.index)) continue;
-    double x, y;
-    axis_point(r, watch_.range_m(r.index), x, y);
+    const EchoPoint e = on_axis(r, watch_.range_m(r.index));
+    const double x = e.x_m, y = e.y_m;
     if (x <= 0) continue;
     lane_points_.push_back({pose.x_m + c * x - sn * y, pose.y_m + sn * x + c * y});
   }
@@ -193,8 +187,8 @@ std::optional<double> CrossingGuard::nearest_in_path_along(const SonarSnapshot& 
   for (const SonarRange& r : sonar.readings) {
     if (!contains(config_.middle_sonars, r.index)) continue;
     if (!fresh_echo(r, sonar, config_.watch.max_reading_age_s)) continue;
-    double x, y;
-    axis_point(r, r.range_m, x, y);
+    const EchoPoint e = on_axis(r, r.range_m);
+    const double x = e.x_m, y = e.y_m;
     if (x <= 0 || std::abs(y) > half_path) continue;
     const double along = robot.along_m + c * x - sn * y;
     if (!nearest || along < *nearest) nearest = along;

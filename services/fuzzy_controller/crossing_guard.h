@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "services/fuzzy_controller/echo_points.h"
 #include "services/fuzzy_controller/goal_tracker.h"
 #include "services/fuzzy_controller/motion_watch.h"
 #include "services/fuzzy_controller/sensor_snapshot.h"

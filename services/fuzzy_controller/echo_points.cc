@@ -3,19 +3,16 @@
 #include <cmath>
 
 namespace pmesh::fuzzy {
-namespace {
 
-EchoPoint on_axis(const SonarRange& r) {
-  return {r.index, r.x_m + r.range_m * std::cos(r.heading_rad),
-          r.y_m + r.range_m * std::sin(r.heading_rad), false};
+EchoPoint on_axis(const SonarRange& r, double range_m) {
+  return {r.index, r.x_m + range_m * std::cos(r.heading_rad),
+          r.y_m + range_m * std::sin(r.heading_rad), false};
 }
-
-}  // namespace
 
 std::vector<EchoPoint> axis_echo_points(const SonarSnapshot& sonar, double max_age_s) {
   std::vector<EchoPoint> points;
   for (const SonarRange& r : sonar.readings)
-    if (fresh_echo(r, sonar, max_age_s)) points.push_back(on_axis(r));
+    if (fresh_echo(r, sonar, max_age_s)) points.push_back(on_axis(r, r.range_m));
   return points;
 }
 
@@ -25,7 +22,7 @@ std::vector<EchoPoint> map_echo_points(const SonarSnapshot& sonar, double max_ag
   const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
   for (const SonarRange& r : sonar.readings) {
     if (!fresh_echo(r, sonar, max_age_s)) continue;
-    EchoPoint p = on_axis(r);
+    EchoPoint p = on_axis(r, r.range_m);
     // The reading as the map draws it.
     const MapReading m = reading_in_map(r, sonar, pose);
     if (const std::optional<MapPoint> cell =

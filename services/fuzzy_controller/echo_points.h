@@ -23,6 +23,9 @@ struct EchoPoint {
   bool explained = false;   // put where the map explains it, not on the axis
 };
 
+// Reading r's transducer's beam axis at range_m, in the robot frame (not explained).
+EchoPoint on_axis(const SonarRange& r, double range_m);
+
 // Every fresh echo (fresh_echo with max_age_s) on its beam's axis at its range.
 std::vector<EchoPoint> axis_echo_points(const SonarSnapshot& sonar, double max_age_s);
 

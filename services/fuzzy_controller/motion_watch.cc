@@ -5,13 +5,6 @@
 
 namespace pmesh::fuzzy {
 
-void MotionWatch::restart() {
-  started_ = false;
-  still_ = false;
-  sonars_ = {};
-  motions_ = 0;
-}
-
 bool MotionWatch::update(const SonarSnapshot& sonar, const OdometrySnapshot& pose) {
   if (started_) {
     const double moved = std::hypot(pose.x_m - origin_.x_m, pose.y_m - origin_.y_m);

@@ -36,8 +36,6 @@ class MotionWatch {
   // stands still: within still_m and still_rad of where the watch began. A robot beyond them is
   // moving: the watch forgets what it saw and begins again from this pose.
   bool update(const SonarSnapshot& sonar, const OdometrySnapshot& pose);
-  // Forgets everything: the next update() begins a new watch from its pose.
-  void restart();
 
   bool still() const { return still_; }
   // Readings of transducer k taken since the robot stood still (0 for a transducer it lacks).

@@ -43,21 +43,22 @@ void RouteGuide::replan(RoutePoint from, RoutePoint goal, std::string& event) {
   last_try_ = found_by;
 }
 
-RoutePoint RouteGuide::point_along(const OdometrySnapshot& pose, double ahead_m, RoutePoint goal,
-                                   size_t* nearest_index, double* nearest_m) const {
+RouteGuide::Nearest RouteGuide::nearest_point(const OdometrySnapshot& pose) const {
+  Nearest n{0, std::numeric_limits<double>::infinity()};
+  for (size_t k = 0; k < route_.points.size(); ++k) {
+    const double d = std::hypot(route_.points[k].x_m - pose.x_m, route_.points[k].y_m - pose.y_m);
+    if (d < n.distance_m) n = {k, d};
+  }
+  return n;
+}
+
+RoutePoint RouteGuide::point_along(const OdometrySnapshot& pose, double ahead_m,
+                                   RoutePoint goal) const {
   if (!route_.found || route_.points.empty()) return goal;
   // From the route's point nearest the robot, walk ahead_m along it.
   const auto& pts = route_.points;
-  size_t nearest = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t k = 0; k < pts.size(); ++k) {
-    const double d = std::hypot(pts[k].x_m - pose.x_m, pts[k].y_m - pose.y_m);
-    if (d < best) best = d, nearest = k;
-  }
-  if (nearest_index) *nearest_index = nearest;
-  if (nearest_m) *nearest_m = best;
   double walked = 0;
-  size_t k = nearest;
+  size_t k = nearest_point(pose).index;
   while (k + 1 < pts.size() && walked < ahead_m) {
     walked += std::hypot(pts[k + 1].x_m - pts[k].x_m, pts[k + 1].y_m - pts[k].y_m);
     ++k;
@@ -104,13 +105,12 @@ RouteStep RouteGuide::step(const SonarSnapshot& sonar, const OdometrySnapshot& p
   s.waypoint = goal;
   if (route_.found && !route_.points.empty()) {
     const auto& pts = route_.points;
-    size_t nearest = 0;
-    double best = std::numeric_limits<double>::infinity();
-    s.waypoint = point_along(pose, config_.lookahead_m, goal, &nearest, &best);
+    const Nearest nearest = nearest_point(pose);
+    s.waypoint = point_along(pose, config_.lookahead_m, goal);
     s.on_route = true;
     s.through_wall = last_try_ == 3;
-    double left = best;
-    for (size_t j = nearest; j + 1 < pts.size(); ++j)
+    double left = nearest.distance_m;
+    for (size_t j = nearest.index; j + 1 < pts.size(); ++j)
       left += std::hypot(pts[j + 1].x_m - pts[j].x_m, pts[j + 1].y_m - pts[j].y_m);
     s.route_left_m = left;
   } else {

@@ -67,10 +67,16 @@ class RouteGuide {
   RouteStep step(const SonarSnapshot& sonar, const OdometrySnapshot& pose, RoutePoint goal,
                  int64_t now_ns);
 
-  // The point `ahead_m` along the route from its point nearest `pose` (the map's frame), or the
-  // goal when the route ends sooner or there is none; with that nearest point's index and distance.
-  RoutePoint point_along(const OdometrySnapshot& pose, double ahead_m, RoutePoint goal,
-                         size_t* nearest_index = nullptr, double* nearest_m = nullptr) const;
+  // The route's point nearest `pose` (the map's frame): its index and distance. The route must
+  // have been found.
+  struct Nearest {
+    size_t index = 0;
+    double distance_m = 0;
+  };
+  Nearest nearest_point(const OdometrySnapshot& pose) const;
+  // The point `ahead_m` along the route from its point nearest `pose`, or the goal when the route
+  // ends sooner or there is none.
+  RoutePoint point_along(const OdometrySnapshot& pose, double ahead_m, RoutePoint goal) const;
 
   const SonarMap& map() const { return map_; }
   SonarMap& map() { return map_; }  // tests draw on it
