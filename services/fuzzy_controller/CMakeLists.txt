@@ -2,7 +2,7 @@
 #   pmesh_fuzzy_core     the DDS-free core: FuzzyEngine, InputFusion, SafetyPolicy, ScanWatchdog,
 #                        GoalTracker, BoundaryFollower, SonarMap, plan_route,
 #                        RouteGuide, RouteFollower, write_map_image, TurnClearance,
-#                        NewFirings, MotionWatch, CrossingGuard,
+#                        NewFirings, MotionWatch, CrossingGuard, ArcSlipCorrection,
 #                        ControllerCore
 #   pmesh_fuzzy_service  the thin DDS adapter around the core
 #   fuzzy-controller     the program (the service, or --eval without DDS)
@@ -24,6 +24,7 @@ add_library(pmesh_fuzzy_core STATIC
   new_firings.cc
   motion_watch.cc
   crossing_guard.cc
+  arc_slip.cc
   scan_watchdog.cc
   evaluation_report.cc
   internal/fll_checks.cc

@@ -40,6 +40,9 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
   if (config_.crossing && !config_.goal)
     throw std::invalid_argument("the crossing guard needs goal mode (its odometry pose)");
   if (config_.crossing) crossing_.emplace(*config_.crossing);
+  if (config_.arc_slip && !config_.goal)
+    throw std::invalid_argument("the arc slip correction needs goal mode (its odometry pose)");
+  if (config_.arc_slip) arc_slip_.emplace(*config_.arc_slip);
   // The crossing guard backs off only with the rear clear, which the turn clearance checks.
   if (config_.turn_clearance || config_.back_off_from_emergency || config_.crossing) {
     TurnClearanceConfig c = config_.turn_clearance.value_or(TurnClearanceConfig{});
@@ -48,7 +51,8 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
   }
 }
 
-void ControllerCore::on_odometry(const OdometrySnapshot& pose) {
+void ControllerCore::on_odometry(const OdometrySnapshot& raw) {
+  const OdometrySnapshot pose = arc_slip_ ? arc_slip_->apply(raw) : raw;
   odometry_ = pose;
   // Goal mode works in the map's frame: the odometry's, less the drift the route guide found.
   if (goal_) goal_->on_odometry(route_ ? route_->to_map(pose) : pose);
@@ -72,6 +76,7 @@ std::optional<ControllerCore::IdleStop> ControllerCore::on_idle(int64_t now_ns) 
 Decision ControllerCore::step(const SonarSnapshot& sonar,
                               const std::optional<StereoSnapshot>& stereo, int64_t now_ns) {
   watchdog_.on_scan(now_ns);
+  placed_echoes_.reset();
   Decision d;
   d.sonar_seq = sonar.seq;
   if (auto bad = safety_.check_scan(sonar, now_ns)) {
@@ -217,12 +222,17 @@ void ControllerCore::apply_turn_clearance(Decision& d, const SonarSnapshot& sona
   }
 }
 
-std::vector<int> ControllerCore::echoes_on_route(const SonarSnapshot& sonar,
+const std::vector<EchoPoint>& ControllerCore::placed_echoes(const SonarSnapshot& sonar,
+                                                            const OdometrySnapshot& pose) {
+  if (!placed_echoes_)
+    placed_echoes_ = map_echo_points(sonar, config_.fusion.max_reading_age_s, route_->map(), pose);
+  return *placed_echoes_;
+}
+
+std::vector<int> ControllerCore::echoes_on_route(const std::vector<EchoPoint>& echoes,
                                                  const OdometrySnapshot& pose, double near_m,
                                                  double ahead_m) const {
-  // The echoes where the map explains them (a wall drawn beside the route stays beside it).
-  const std::vector<EchoPoint> echoes =
-      map_echo_points(sonar, config_.fusion.max_reading_age_s, route_->map(), pose);
+  // The echoes where the map explains them: a wall drawn beside the route stays beside it.
   const std::vector<RoutePoint>& points = route_->route().points;
   const size_t from = route_->nearest_point(pose).index;
   const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
@@ -256,7 +266,7 @@ bool ControllerCore::guard_crossing(Decision& d, const SonarSnapshot& sonar, int
                                  2 * M_PI);
     // Only an idle guard asks which echoes lie on the route (what may begin a look).
     if (crossing_->phase() == CrossingGuard::Phase::Idle)
-      on_route = echoes_on_route(sonar, *pose, config_.crossing->on_route_m,
+      on_route = echoes_on_route(placed_echoes(sonar, *pose), *pose, config_.crossing->on_route_m,
                                  config_.crossing->way_ahead_m);
   }
   const std::optional<GuardCommand> g = crossing_->step(
@@ -280,11 +290,11 @@ bool ControllerCore::follow_route(Decision& d, const SonarSnapshot& sonar, int64
   // The echoes where the map explains them (a door frame at a cone's edge is not in the way),
   // which needs the pose the map was drawn from.
   const std::optional<OdometrySnapshot>& pose = goal_->pose();
-  const double max_age = follower_->config().max_reading_age_s;
-  const FollowStep f = follower_->step(d.route->bearing_rad, d.inputs.front.value_m,
-                                       pose ? map_echo_points(sonar, max_age, route_->map(), *pose)
-                                            : axis_echo_points(sonar, max_age),
-                                       now_ns);
+  const FollowStep f =
+      follower_->step(d.route->bearing_rad, d.inputs.front.value_m,
+                      pose ? placed_echoes(sonar, *pose)
+                           : axis_echo_points(sonar, follower_->config().max_reading_age_s),
+                      now_ns);
   if (!f.driving) {
     d.reason += "; the rule base decides: " + f.reason;
     return false;

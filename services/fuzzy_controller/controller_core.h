@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "services/fuzzy_controller/arc_slip.h"
 #include "services/fuzzy_controller/boundary_follower.h"
 #include "services/fuzzy_controller/crossing_guard.h"
 #include "services/fuzzy_controller/echo_points.h"
@@ -104,6 +105,9 @@ struct ControllerConfig {
   // Goal mode only, off unless given: stop and look at an echo that appears in the path, and wait
   // for a mover to cross before driving on (CrossingGuard).
   std::optional<CrossingGuardConfig> crossing;
+  // Goal mode only, off unless given: shift every odometry pose by the skid steer's sideways slide
+  // in arcs (ArcSlipCorrection) before the goal, the map and the guard read it.
+  std::optional<ArcSlipConfig> arc_slip;
 };
 
 struct Decision {
@@ -154,6 +158,7 @@ class ControllerCore {
   const ControllerConfig& config() const { return config_; }
   // Goal mode with a planned route: the guide (its map and route), for pictures; else null.
   const RouteGuide* route_guide() const { return route_ ? &*route_ : nullptr; }
+  const ArcSlipCorrection* arc_slip() const { return arc_slip_ ? &*arc_slip_ : nullptr; }
   // Goal mode: the latest pose in the map's frame (the odometry's, less the drift --map-localize
   // found), if any came.
   std::optional<OdometrySnapshot> pose() const {
@@ -176,16 +181,23 @@ class ControllerCore {
   std::optional<RouteGuide> route_;           // goal mode with config_.route
   std::optional<RouteFollower> follower_;     // goal mode with config_.follow_route
   std::optional<TurnClearance> turn_clearance_;
-  std::optional<CrossingGuard> crossing_;     // goal mode with config_.crossing
-  std::optional<OdometrySnapshot> odometry_;  // the latest pose as the odometry gave it
+  std::optional<CrossingGuard> crossing_;      // goal mode with config_.crossing
+  std::optional<ArcSlipCorrection> arc_slip_;  // goal mode with config_.arc_slip
+  std::optional<OdometrySnapshot> odometry_;   // the latest pose as the odometry gave it
   int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
   bool wait_for_clear(Decision& d, int64_t now_ns);
   bool follow_route(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
   bool guard_crossing(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
-  // The transducers whose echo (placed where the map explains it) lies within near_m of the
-  // planned route's next ahead_m.
-  std::vector<int> echoes_on_route(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
-                                   double near_m, double ahead_m) const;
+  // The scan's echoes placed where the sonar map explains them (map_echo_points), worked out at
+  // most once a step: the crossing guard and the route follower both read them.
+  const std::vector<EchoPoint>& placed_echoes(const SonarSnapshot& sonar,
+                                              const OdometrySnapshot& pose);
+  // The transducers whose echo (of `echoes`) lies within near_m of the planned route's next
+  // ahead_m.
+  std::vector<int> echoes_on_route(const std::vector<EchoPoint>& echoes,
+                                   const OdometrySnapshot& pose, double near_m,
+                                   double ahead_m) const;
+  std::optional<std::vector<EchoPoint>> placed_echoes_;  // this step's; reset by step()
 
   int64_t blocked_since_ns_ = -1;  // goal-mode wait: when this blockage began; -1 none
   int held_turn_ = 0;  // the committed direction while blocked: +1 left, -1 right, 0 none

@@ -261,6 +261,9 @@ int FuzzyControllerService::run() {
         "{:+.3f} m, {:+.4f} rad)",
         guide->corrections(), t.x_m, t.y_m, t.theta_rad);
   }
+  if (const ArcSlipCorrection* slip = core_.arc_slip())
+    spdlog::info("arc slip: the odometry's pose shifted by ({:+.3f} m, {:+.3f} m) in all",
+                 slip->shift_x_m(), slip->shift_y_m());
   return 0;
 }
 

@@ -222,6 +222,13 @@ int main(int argc, char** argv) {
                "goal mode: when an echo appears in the path, stand and look whether it moves; wait "
                "for a mover to cross, stepping aside for room, then cross behind it (off by "
                "default: the published controller treats every echo alike)");
+  double arc_slip_ahead = 0;
+  app.add_option("--odometry-arc-slip", arc_slip_ahead,
+                 "goal mode: in arcs the skid steer turns about a point this far ahead of its "
+                 "centre; shift the odometry's pose by the sideways slide that leaves (0.09 fits "
+                 "the simulated P3-AT; 0, the default: the pose as the firmware reckons it), m")
+      ->check(checked(Range::closed(-0.5, 0.5, "m")))
+      ->capture_default_str();
   pmesh::fuzzy::CrossingGuardConfig crossing;
   app.add_option("--crossing-walker-speed", crossing.walker_mps,
                  "with --crossing-guard: the speed a mover is assumed to walk at when the guard "
@@ -309,6 +316,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (crossing_guard) config.controller.crossing = crossing;
+  if (arc_slip_ahead != 0 && goal.empty()) {
+    std::fprintf(stderr, "fuzzy-controller: --odometry-arc-slip needs --goal X,Y (goal mode)\n");
+    return 2;
+  }
+  if (arc_slip_ahead != 0) config.controller.arc_slip = pmesh::fuzzy::ArcSlipConfig{arc_slip_ahead};
   if (turn_clearance) config.controller.turn_clearance = pmesh::fuzzy::TurnClearanceConfig{};
   if (!goal.empty()) {
     pmesh::fuzzy::GoalConfig g;

@@ -47,9 +47,17 @@ FollowStep RouteFollower::step(double bearing_rad, double front_m,
   // Driving on, the body sweeps the strip ahead and the one towards the waypoint; turning on the
   // spot to a waypoint aside, it will drive along the latter next (what the turn itself sweeps
   // is the turn clearance's to check).
-  const bool on_the_spot = std::abs(bearing_rad) > config_.turn_in_place_rad;
-  int blocker = on_the_spot ? -1 : blocking_sonar(echoes, 0);
-  if (blocker < 0) blocker = blocking_sonar(echoes, bearing_rad);
+  bool on_the_spot = std::abs(bearing_rad) > config_.turn_in_place_rad;
+  const int ahead = on_the_spot ? -1 : blocking_sonar(echoes, 0);
+  const int towards = blocking_sonar(echoes, bearing_rad);
+  // Blocked straight ahead, clear towards the waypoint: the robot meets a narrow doorway at a
+  // slant (a frame in the strip ahead, the gap the route goes through beside it). Handing back
+  // then let the rule base turn away from the doorway for up to max_yield_s; facing the waypoint
+  // on the spot first makes the strip ahead the clear one.
+  const bool face_first =
+      ahead >= 0 && towards < 0 && std::abs(bearing_rad) >= config_.face_waypoint_min_rad;
+  if (face_first) on_the_spot = true;
+  const int blocker = face_first ? -1 : ahead >= 0 ? ahead : towards;
   if (blocker >= 0) {
     // A short spell since the last yield: the two are taking turns at the same place, so the
     // rule base gets longer (the way round is its to find).
@@ -71,7 +79,13 @@ FollowStep RouteFollower::step(double bearing_rad, double front_m,
     const int way = bearing_rad > 0 ? +1 : -1;
     s.left_mps = -way * config_.turn_mps;
     s.right_mps = way * config_.turn_mps;
-    std::snprintf(why, sizeof why, "turning to the waypoint (%+.2f rad off)", bearing_rad);
+    if (face_first)
+      std::snprintf(why, sizeof why,
+                    "sonar %d echoes in the path ahead, not towards the waypoint: facing it "
+                    "(%+.2f rad off)",
+                    ahead, bearing_rad);
+    else
+      std::snprintf(why, sizeof why, "turning to the waypoint (%+.2f rad off)", bearing_rad);
   } else {
     const double turn = std::clamp(config_.heading_gain_mps * bearing_rad, -config_.max_turn_mps,
                                    config_.max_turn_mps);

@@ -16,7 +16,9 @@
 // in, a wall the map had wrong) hands the wheels back to the rule base for yield_s, so the two do
 // not take turns at every scan; if they take turns all the same (the follower drives less than
 // settled_spell_s between yields), each yield is twice the last, up to max_yield_s. A waypoint
-// far aside is turned to on the spot only when the strip towards it is clear. The emergency stop
+// far aside is turned to on the spot only when the strip towards it is clear; so is one at least
+// face_waypoint_min_rad aside when only the strip ahead is blocked (a narrow doorway met at a
+// slant). The emergency stop
 // and the turn clearance act on the follower's output as on the rules'. No DDS; the controller
 // core asks it each step.
 #pragma once
@@ -40,7 +42,9 @@ struct RouteFollowConfig {
   double max_turn_mps = 0.15;      // the most turn while driving on
   double turn_in_place_rad = 0.8;  // the waypoint farther off the heading: turn on the spot
   double turn_mps = 0.2;           // wheel speed of that turn on the spot
-  double half_length_m = 0.26;     // the body about its centre (508 x 497 mm)
+  double face_waypoint_min_rad = 0.1;  // blocked ahead, clear towards a waypoint this far off:
+                                       // face it on the spot instead of handing back
+  double half_length_m = 0.26;         // the body about its centre (508 x 497 mm)
   double half_width_m = 0.25;
   double margin_m = 0.0;           // the path strip is this much wider than the body
   double check_ahead_m = 0.5;      // and reaches this far beyond its front

@@ -363,6 +363,11 @@ TEST(FuzzyControllerDds, RouteSettingsWithoutTheirModeAreRefused) {
   EXPECT_EQ(every_alone.exit_code, 2);
   EXPECT_NE(every_alone.err.find("--map-dump-every needs --map-dump DIR"), std::string::npos)
       << every_alone.err;
+  const auto slip_alone =
+      testing::run_program({fc, "--odometry-arc-slip", "0.09", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(slip_alone.exit_code, 2);
+  EXPECT_NE(slip_alone.err.find("--odometry-arc-slip needs --goal"), std::string::npos)
+      << slip_alone.err;
 }
 
 }  // namespace

@@ -83,6 +83,26 @@ TEST(RouteFollower, AnEchoInThePathHandsTheStepBackButOneBesideOrBehindDoesNot) 
   RouteFollower towards_it;
   EXPECT_FALSE(towards_it.step(-0.5, kOpen, ring(front, kClear), kNow).driving);
 
+  // Sonar 3 at 0.4 m (in the path ahead, as above) with the waypoint 0.5 rad to the right: the
+  // strip towards it is clear (the point lies 0.39 m beside it), so the robot faces the waypoint on
+  // the spot instead of handing back, as at a narrow doorway met at a slant.
+  front = kClear;
+  front[3] = 0.4;
+  EXPECT_EQ(follower.blocking_sonar(ring(front, kClear), -0.5), -1);
+  RouteFollower slanted;
+  const FollowStep facing = slanted.step(-0.5, kOpen, ring(front, kClear), kNow);
+  ASSERT_TRUE(facing.driving) << facing.reason;
+  EXPECT_GT(facing.left_mps, 0);  // turning right on the spot
+  EXPECT_DOUBLE_EQ(facing.left_mps, -facing.right_mps);
+  EXPECT_NE(facing.reason.find("sonar 3 echoes in the path ahead, not towards the waypoint"),
+            std::string::npos)
+      << facing.reason;
+  // Facing it, the strip ahead is the clear one: it drives on.
+  EXPECT_TRUE(slanted.step(0, kOpen, ring(kClear, kClear), kNow).driving);
+  // A waypoint nearly ahead (the two strips nearly one): the rule base decides, as before.
+  RouteFollower nearly_ahead;
+  EXPECT_FALSE(nearly_ahead.step(-0.05, kOpen, ring(front, kClear), kNow).driving);
+
   // Only fresh echoes count.
   front = kClear;
   front[3] = 0.4;
