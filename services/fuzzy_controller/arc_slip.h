@@ -4,10 +4,10 @@
 // heading. A skid-steer P3-AT turns by dragging its wheels sideways, and the simulated one, in an
 // arc, moves as if it turned about a point ahead_m ahead of its centre: each turn by dtheta
 // carries the centre ahead_m * dtheta to the outside of the turn, which no encoder and no gyro
-// sees. Turning on the spot (a radius under min_radius_m) it turns about its centre, as reckoned.
-// So each odometry step that turns along an arc is shifted sideways by that much, and the
-// corrections add up from the first pose on. No DDS; the controller core applies it to every
-// odometry pose before anything reads it.
+// sees. Turning on the spot (a radius under min_radius_m) it turns about its centre near enough,
+// as reckoned (replays with a shift there too fitted worse). So each odometry step that turns
+// along an arc is shifted sideways by that much, and the shifts add up from the first pose on.
+// No DDS; the controller core applies it to every odometry pose before anything reads it.
 #pragma once
 
 #include <optional>

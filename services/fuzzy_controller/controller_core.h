@@ -183,7 +183,7 @@ class ControllerCore {
   std::optional<TurnClearance> turn_clearance_;
   std::optional<CrossingGuard> crossing_;      // goal mode with config_.crossing
   std::optional<ArcSlipCorrection> arc_slip_;  // goal mode with config_.arc_slip
-  std::optional<OdometrySnapshot> odometry_;   // the latest pose as the odometry gave it
+  std::optional<OdometrySnapshot> odometry_;   // the latest odometry pose (arc slip corrected)
   int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
   bool wait_for_clear(Decision& d, int64_t now_ns);
   bool follow_route(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
