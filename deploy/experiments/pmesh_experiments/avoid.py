@@ -403,6 +403,59 @@ def goals_markdown(rows):
     return "\n".join(lines)
 
 
+def sign_test_p(a, b):
+    """Two-sided exact sign test: how likely a split of a + b differing worlds at least this
+    uneven is when neither controller is better (each world a fair coin)."""
+    n, k = a + b, min(a, b)
+    if n == 0:
+        return 1.0
+    return min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n)
+
+
+def goals_paired(results):
+    """Each pair of goal controllers, world by world over the worlds both ran once and finished:
+    goals both reached, only the first, only the second, and the sign test on the last two. One
+    arm's goal count moves by several goals between repeated runs, so a difference in totals says
+    little until the worlds that differ are counted."""
+    reached = {}
+    repeated = set()
+    for r in results:
+        if r["spec"]["controller"] != "goal" or r["status"] != "ok":
+            continue
+        key = (label_of(r), r["spec"]["kind"], r["spec"]["world_seed"])
+        if key in reached:
+            repeated.add(key)  # run twice under one label: which run to pair is not clear
+        reached[key] = bool(goal_of(r)[0])
+    by_label = {}
+    for (label, kind, seed), ok in reached.items():
+        if (label, kind, seed) not in repeated:
+            by_label.setdefault(label, {})[(kind, seed)] = ok
+    rows = []
+    labels = sorted(by_label)
+    for i, first in enumerate(labels):
+        for second in labels[i + 1:]:
+            worlds = by_label[first].keys() & by_label[second].keys()
+            if not worlds:
+                continue
+            x, y = by_label[first], by_label[second]
+            a = sum(1 for w in worlds if x[w] and not y[w])
+            b = sum(1 for w in worlds if y[w] and not x[w])
+            rows.append({"first": first, "second": second, "worlds": len(worlds),
+                         "both": sum(1 for w in worlds if x[w] and y[w]),
+                         "only_first": a, "only_second": b, "sign_test_p": sign_test_p(a, b)})
+    return rows
+
+
+def paired_markdown(rows):
+    lines = ["| first | second | worlds | goals (first, second) | only the first | only the second "
+             "| sign test p |", "|---|---|---|---|---|---|---|"]
+    for g in rows:
+        lines.append(f"| {g['first']} | {g['second']} | {g['worlds']} | "
+                     f"{g['both'] + g['only_first']}, {g['both'] + g['only_second']} | "
+                     f"{g['only_first']} | {g['only_second']} | {g['sign_test_p']:.3f} |")
+    return "\n".join(lines)
+
+
 def _mean(xs):
     xs = [x for x in xs if x is not None and not (isinstance(x, float) and math.isnan(x))]
     return sum(xs) / len(xs) if xs else None
@@ -541,9 +594,11 @@ def write_outputs(out, results, log=print):
               if r["status"] != "ok"]
     by_width = goals_by_route_width(results)
     by_odometry = goals_missed_by_odometry(results)
+    paired = goals_paired(results)
     (out / "summary.json").write_text(json.dumps({"groups": rows, "failed": failed,
                                                   "goals_by_route_width": by_width,
                                                   "goals_missed_by_odometry": by_odometry,
+                                                  "goals_paired": paired,
                                                   "runs": len(results)}, indent=1) + "\n")
     made = plots(out, rows)
     # The worst runs of each controller (six in all when there is one controller).
@@ -564,6 +619,13 @@ def write_outputs(out, results, log=print):
         md += ["## Goals reached by the width of the widest route", "",
                "The roomiest way from start to goal, at its narrowest place (static obstacles "
                "only; the robot is 0.50 m wide).", "", goals_markdown(by_width), ""]
+    if paired:
+        md += ["## Goals, world by world", "",
+               "Each pair of goal controllers over the worlds both ran: the goals, the worlds "
+               "only one of them reached, and a two-sided sign test on those (the chance of a "
+               "split at least this uneven if neither were better). Runs are not repeatable (the "
+               "controller's loop runs on the wall clock), so a few goals between two totals are "
+               "often chance: the p says how often.", "", paired_markdown(paired), ""]
     if by_odometry:
         md += ["## Goals missed, by where the odometry ended", "",
                "Goal mode steers by odometry, so the odometry's error at the end of a missed "

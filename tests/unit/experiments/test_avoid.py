@@ -153,6 +153,28 @@ class AvoidSummary(unittest.TestCase):
         self.assertIn("1.2 and wider | 2 | 2 | 100 %", avoid.goals_markdown(
             avoid.goals_by_route_width(rs)))
 
+    def test_goals_paired_world_by_world(self):
+        def run(label, seed, reached):
+            r = result("room", "goal", goal_reached=reached,
+                       time_to_goal_s=40.0 if reached else -1.0)
+            r["spec"].update(world_seed=seed, label=label)
+            return r
+        # a reaches worlds 1-8, b reaches 7-9: both 7-8, only a 1-6, only b 9; world 10 b only ran.
+        rs = [run("goal.a", s, s <= 8) for s in range(1, 10)]
+        rs += [run("goal.b", s, 7 <= s <= 10) for s in range(1, 11)]
+        rs.append(run("goal.c", 1, True))  # run twice under one label: left out of its pairs
+        rs.append(run("goal.c", 1, False))
+        rs.append(result("room", "published"))
+        pairs = avoid.goals_paired(rs)
+        self.assertEqual([(p["first"], p["second"]) for p in pairs], [("goal.a", "goal.b")])
+        p = pairs[0]
+        self.assertEqual((p["worlds"], p["both"], p["only_first"], p["only_second"]),
+                         (9, 2, 6, 1))
+        self.assertAlmostEqual(p["sign_test_p"], 16 / 128)  # 2 * (1 + 7) / 2^7
+        self.assertEqual(avoid.sign_test_p(0, 0), 1.0)
+        self.assertEqual(avoid.sign_test_p(3, 3), 1.0)
+        self.assertIn("| goal.a | goal.b | 9 | 8, 3 | 6 | 1 | 0.125 |", avoid.paired_markdown(pairs))
+
     def test_merge_and_pictures_kept_in_out(self):
         import json
         with tempfile.TemporaryDirectory() as d:
