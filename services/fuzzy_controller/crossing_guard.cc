@@ -55,18 +55,22 @@ std::optional<GuardCommand> CrossingGuard::step(const SonarSnapshot& sonar,
   return std::nullopt;
 }
 
+std::vector<EchoPoint> CrossingGuard::path_echoes(
+    const SonarSnapshot& sonar, const std::optional<std::vector<int>>& only) const {
+  const double half_path = config_.half_width_m + config_.path_margin_m;
+  std::vector<EchoPoint> in_path;
+  for (const EchoPoint& e : axis_echo_points(sonar, config_.watch.max_reading_age_s)) {
+    if (!contains(config_.middle_sonars, e.sonar) || (only && !contains(*only, e.sonar))) continue;
+    if (e.x_m > 0 && std::abs(e.y_m) <= half_path) in_path.push_back(e);
+  }
+  return in_path;
+}
+
 bool CrossingGuard::echo_in_path(const SonarSnapshot& sonar, double gap_m,
                                  const std::optional<std::vector<int>>& only) const {
-  const double half_path = config_.half_width_m + config_.path_margin_m;
-  for (const SonarRange& r : sonar.readings) {
-    if (!contains(config_.middle_sonars, r.index)) continue;
-    if (only && !contains(*only, r.index)) continue;
-    if (!fresh_echo(r, sonar, config_.watch.max_reading_age_s)) continue;
-    const EchoPoint e = on_axis(r, r.range_m);
-    const double x = e.x_m, y = e.y_m;
-    if (x > 0 && x - config_.half_length_m <= gap_m && std::abs(y) <= half_path) return true;
-  }
-  return false;
+  const std::vector<EchoPoint> in_path = path_echoes(sonar, only);
+  return std::any_of(in_path.begin(), in_path.end(),
+                     [&](const EchoPoint& e) { return e.x_m - config_.half_length_m <= gap_m; });
 }
 
 std::optional<GuardCommand> CrossingGuard::idle(const SonarSnapshot& sonar,
@@ -182,15 +186,9 @@ std::optional<double> CrossingGuard::nearest_in_path_along(const SonarSnapshot& 
                                                            const OdometrySnapshot& pose) const {
   const Frame robot = in_anchor(pose);
   const double c = std::cos(robot.heading_rad), sn = std::sin(robot.heading_rad);
-  const double half_path = config_.half_width_m + config_.path_margin_m;
   std::optional<double> nearest;
-  for (const SonarRange& r : sonar.readings) {
-    if (!contains(config_.middle_sonars, r.index)) continue;
-    if (!fresh_echo(r, sonar, config_.watch.max_reading_age_s)) continue;
-    const EchoPoint e = on_axis(r, r.range_m);
-    const double x = e.x_m, y = e.y_m;
-    if (x <= 0 || std::abs(y) > half_path) continue;
-    const double along = robot.along_m + c * x - sn * y;
+  for (const EchoPoint& e : path_echoes(sonar)) {
+    const double along = robot.along_m + c * e.x_m - sn * e.y_m;
     if (!nearest || along < *nearest) nearest = along;
   }
   return nearest;

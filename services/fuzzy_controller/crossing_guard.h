@@ -109,6 +109,10 @@ class CrossingGuard {
     double along_m = 0, across_m = 0, heading_rad = 0;
   };
   Frame in_anchor(const OdometrySnapshot& pose) const;
+  // The fresh echoes of the middle sonars (of the transducers `only` names, when given), on their
+  // axes, ahead of the body's centre and within its path (robot frame).
+  std::vector<EchoPoint> path_echoes(const SonarSnapshot& sonar,
+                                     const std::optional<std::vector<int>>& only = {}) const;
   // A middle sonar's echo, on its axis, within the body's path and gap_m of the front (of the
   // transducers `only` names, when given).
   bool echo_in_path(const SonarSnapshot& sonar, double gap_m,

@@ -26,7 +26,7 @@ bool MotionWatch::update(const SonarSnapshot& sonar, const OdometrySnapshot& pos
     if (!fresh_reading(r, config_.max_reading_age_s) || !std::isfinite(r.range_m)) continue;
     if (!new_.take(r, sonar) || !still_ || !valid(r.index)) continue;
     // A reading fired before the robot stood was measured from somewhere else.
-    if (sonar.stamp_ns - static_cast<int64_t>(r.age_s * 1e9) < origin_ns_) continue;
+    if (fired_at_ns(r, sonar) < origin_ns_) continue;
     // Beyond watch_range_m all is alike: a far wall that echoes one time in two does not move.
     const double far = std::min(config_.watch_range_m, sonar.max_range_m);
     const double range = r.echo ? std::min(r.range_m, far) : far;

@@ -12,6 +12,9 @@
 
 namespace pmesh::fuzzy {
 
+// When reading r of `sonar` was fired: the scan's stamp less the reading's age.
+int64_t fired_at_ns(const SonarRange& r, const SonarSnapshot& sonar);
+
 class NewFirings {
  public:
   // True the first time this reading of `sonar` is offered (and remembers it), false again after.
