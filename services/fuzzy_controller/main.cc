@@ -248,6 +248,12 @@ int main(int argc, char** argv) {
       ->check(checked(Range::closed(0.05, 10, "m")))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  // A goal-mode option without --goal is refused, naming the option.
+  auto lacks_goal = [&](bool asked, const char* option) {
+    if (!asked || !goal.empty()) return false;
+    std::fprintf(stderr, "fuzzy-controller: %s needs --goal X,Y (goal mode)\n", option);
+    return true;
+  };
   boundary.on_hit = !stall_only;
   const size_t boundary_tuning =
       app.count("--boundary-stall-only") + app.count("--boundary-stall") +
@@ -256,20 +262,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fuzzy-controller: the --boundary-* settings need --boundary-follow\n");
     return 2;
   }
-  if (boundary_follow && goal.empty()) {
-    std::fprintf(stderr, "fuzzy-controller: --boundary-follow needs --goal X,Y (goal mode)\n");
-    return 2;
-  }
+  if (lacks_goal(boundary_follow, "--boundary-follow")) return 2;
   if (boundary_follow) config.controller.boundary = boundary;
   const size_t route_tuning = app.count("--route-clearance") + app.count("--route-lookahead");
   if (!plan_route && route_tuning > 0) {
     std::fprintf(stderr, "fuzzy-controller: the --route-* settings need --plan-route\n");
     return 2;
   }
-  if (plan_route && goal.empty()) {
-    std::fprintf(stderr, "fuzzy-controller: --plan-route needs --goal X,Y (goal mode)\n");
-    return 2;
-  }
+  if (lacks_goal(plan_route, "--plan-route")) return 2;
   if (plan_route && boundary_follow) {
     std::fprintf(stderr,
                  "fuzzy-controller: --plan-route and --boundary-follow exclude each other\n");
@@ -311,15 +311,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "fuzzy-controller: --crossing-walker-speed needs --crossing-guard\n");
     return 2;
   }
-  if (crossing_guard && goal.empty()) {
-    std::fprintf(stderr, "fuzzy-controller: --crossing-guard needs --goal X,Y (goal mode)\n");
-    return 2;
-  }
+  if (lacks_goal(crossing_guard, "--crossing-guard")) return 2;
   if (crossing_guard) config.controller.crossing = crossing;
-  if (arc_slip_ahead != 0 && goal.empty()) {
-    std::fprintf(stderr, "fuzzy-controller: --odometry-arc-slip needs --goal X,Y (goal mode)\n");
-    return 2;
-  }
+  if (lacks_goal(arc_slip_ahead != 0, "--odometry-arc-slip")) return 2;
   if (arc_slip_ahead != 0) config.controller.arc_slip = pmesh::fuzzy::ArcSlipConfig{arc_slip_ahead};
   if (turn_clearance) config.controller.turn_clearance = pmesh::fuzzy::TurnClearanceConfig{};
   if (!goal.empty()) {
