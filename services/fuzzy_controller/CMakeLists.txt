@@ -2,7 +2,7 @@
 #   pmesh_fuzzy_core     the DDS-free core: FuzzyEngine, InputFusion, SafetyPolicy, ScanWatchdog,
 #                        GoalTracker, BoundaryFollower, SonarMap, plan_route,
 #                        RouteGuide, RouteFollower, write_map_image, TurnClearance,
-#                        NewFirings, MotionWatch, CrossingGuard, ArcSlipCorrection,
+#                        NewFirings, MotionWatch, CrossingGuard, ArcSlipCorrection, DoorPass,
 #                        ControllerCore
 #   pmesh_fuzzy_service  the thin DDS adapter around the core
 #   fuzzy-controller     the program (the service, or --eval without DDS)
@@ -16,6 +16,7 @@ add_library(pmesh_fuzzy_core STATIC
   sonar_map.cc
   route_planner.cc
   route_guide.cc
+  door_pass.cc
   route_follower.cc
   echo_points.cc
   map_matcher.cc
@@ -30,7 +31,7 @@ add_library(pmesh_fuzzy_core STATIC
   internal/fll_checks.cc
   internal/fll_diagnostics.cc)
 target_link_libraries(pmesh_fuzzy_core PUBLIC PkgConfig::FUZZYLITE pmesh_validation)
-pmesh_export_headers(pmesh_fuzzy_core HEADERS sensor_snapshot.h CORE)
+pmesh_export_headers(pmesh_fuzzy_core HEADERS sensor_snapshot.h drive_command.h CORE)
 
 add_library(pmesh_fuzzy_service STATIC controller_service.cc)
 target_link_libraries(pmesh_fuzzy_service PUBLIC pmesh_fuzzy_core pmesh_service)

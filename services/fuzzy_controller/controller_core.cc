@@ -37,6 +37,13 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
     c.max_reading_age_s = config_.fusion.max_reading_age_s;
     follower_.emplace(c);
   }
+  if (config_.door_pass && !config_.route)
+    throw std::invalid_argument("the door pass needs a planned route");
+  if (route_ && config_.door_pass) {
+    DoorPassConfig c = *config_.door_pass;
+    c.max_reading_age_s = config_.fusion.max_reading_age_s;
+    door_pass_.emplace(c);
+  }
   if (config_.crossing && !config_.goal)
     throw std::invalid_argument("the crossing guard needs goal mode (its odometry pose)");
   if (config_.crossing) crossing_.emplace(*config_.crossing);
@@ -181,6 +188,7 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
   d.left_mps = d.fuzzy_left_mps;
   d.right_mps = d.fuzzy_right_mps;
   if (guard_crossing(d, sonar, now_ns)) return d;
+  if (pass_door(d, sonar, now_ns)) return d;
   if (follow_route(d, sonar, now_ns)) return d;
   if (wait_for_clear(d, now_ns)) return d;
   apply_turn_hold(d, sonar);
@@ -269,17 +277,12 @@ bool ControllerCore::guard_crossing(Decision& d, const SonarSnapshot& sonar, int
       on_route = echoes_on_route(placed_echoes(sonar, *pose), *pose, config_.crossing->on_route_m,
                                  config_.crossing->way_ahead_m);
   }
-  const std::optional<GuardCommand> g = crossing_->step(
+  const std::optional<DriveCommand> g = crossing_->step(
       sonar, *odometry_, way_bearing, turn_clearance_->rear_clear(sonar), now_ns, on_route);
   if (!crossing_->event().empty())
     d.goal_event += (d.goal_event.empty() ? "" : "; ") + crossing_->event();
   if (!g) return false;
-  d.left_mps = g->left_mps;
-  d.right_mps = g->right_mps;
-  d.reason += "; " + g->reason;
-  // The turn hold's and the wait's blockages end: the guard decides while it acts.
-  held_turn_ = 0;
-  blocked_since_ns_ = -1;
+  take_wheels(d, g->left_mps, g->right_mps, "; " + g->reason);
   return true;
 }
 
@@ -299,14 +302,36 @@ bool ControllerCore::follow_route(Decision& d, const SonarSnapshot& sonar, int64
     d.reason += "; the rule base decides: " + f.reason;
     return false;
   }
-  d.left_mps = f.left_mps;
-  d.right_mps = f.right_mps;
-  d.reason += "; following the route: " + f.reason;
-  // The turn hold's and the wait's blockages end: the way ahead is clear.
-  held_turn_ = 0;
-  blocked_since_ns_ = -1;
+  take_wheels(d, f.left_mps, f.right_mps, "; following the route: " + f.reason);
   apply_turn_clearance(d, sonar);
   return true;
+}
+
+bool ControllerCore::pass_door(Decision& d, const SonarSnapshot& sonar, int64_t now_ns) {
+  if (!door_pass_ || !d.route) return false;
+  // view() said the pose is fresh, so there is one; it is in the map's frame.
+  const OdometrySnapshot& pose = *goal_->pose();
+  static const std::vector<RoutePoint> kNoRoute;
+  const bool on_route = d.route->on_route;
+  const std::optional<DriveCommand> c = door_pass_->step(
+      pose, route_->map(), on_route ? route_->route().points : kNoRoute,
+      on_route ? route_->nearest_point(pose).index : 0, sonar, placed_echoes(sonar, pose), now_ns);
+  if (!door_pass_->event().empty())
+    d.goal_event += (d.goal_event.empty() ? "" : "; ") + door_pass_->event();
+  if (!c) return false;
+  take_wheels(d, c->left_mps, c->right_mps, "; " + c->reason);
+  apply_turn_clearance(d, sonar);
+  return true;
+}
+
+void ControllerCore::take_wheels(Decision& d, double left_mps, double right_mps,
+                                 const std::string& reason) {
+  d.left_mps = left_mps;
+  d.right_mps = right_mps;
+  d.reason += reason;
+  // The turn hold's and the wait's blockages end: the behaviour decides while it acts.
+  held_turn_ = 0;
+  blocked_since_ns_ = -1;
 }
 
 bool ControllerCore::wait_for_clear(Decision& d, int64_t now_ns) {

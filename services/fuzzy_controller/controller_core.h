@@ -32,6 +32,7 @@
 #include "services/fuzzy_controller/arc_slip.h"
 #include "services/fuzzy_controller/boundary_follower.h"
 #include "services/fuzzy_controller/crossing_guard.h"
+#include "services/fuzzy_controller/door_pass.h"
 #include "services/fuzzy_controller/echo_points.h"
 #include "services/fuzzy_controller/fuzzy_engine.h"
 #include "services/fuzzy_controller/goal_tracker.h"
@@ -94,6 +95,9 @@ struct ControllerConfig {
   // route instead of handing the rule base its bearing (RouteFollower); the rule base decides
   // whenever an echo lies in the path.
   std::optional<RouteFollowConfig> follow_route;
+  // Goal mode with `route` only, off unless given: a gap on the route narrower than 0.9 m is
+  // driven through squarely, from a point on its axis (DoorPass), before the follower decides.
+  std::optional<DoorPassConfig> door_pass;
   // Off unless given: before any turn in place, check with the whole sonar ring that it would not
   // swing a corner into something beside the robot (TurnClearance); if it would, turn the other
   // way, back off, or stand.
@@ -180,6 +184,7 @@ class ControllerCore {
   std::optional<BoundaryFollower> boundary_;  // goal mode with config_.boundary
   std::optional<RouteGuide> route_;           // goal mode with config_.route
   std::optional<RouteFollower> follower_;     // goal mode with config_.follow_route
+  std::optional<DoorPass> door_pass_;         // goal mode with config_.door_pass
   std::optional<TurnClearance> turn_clearance_;
   std::optional<CrossingGuard> crossing_;      // goal mode with config_.crossing
   std::optional<ArcSlipCorrection> arc_slip_;  // goal mode with config_.arc_slip
@@ -187,6 +192,9 @@ class ControllerCore {
   int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
   bool wait_for_clear(Decision& d, int64_t now_ns);
   bool follow_route(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
+  bool pass_door(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
+  // A behaviour (guard, door pass, follower) drives this step instead of the rule base.
+  void take_wheels(Decision& d, double left_mps, double right_mps, const std::string& reason);
   bool guard_crossing(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
   // The scan's echoes placed where the sonar map explains them (map_echo_points), worked out at
   // most once a step: the crossing guard and the route follower both read them.

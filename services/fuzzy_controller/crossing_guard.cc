@@ -11,7 +11,7 @@ bool contains(const std::vector<int>& sonars, int k) {
   return std::find(sonars.begin(), sonars.end(), k) != sonars.end();
 }
 
-GuardCommand stand(std::string why) {
+DriveCommand stand(std::string why) {
   return {0, 0, std::move(why)};
 }
 
@@ -27,7 +27,7 @@ CrossingGuard::Frame CrossingGuard::in_anchor(const OdometrySnapshot& pose) cons
           std::remainder(pose.theta_rad - anchor_.theta_rad, 2 * M_PI)};
 }
 
-std::optional<GuardCommand> CrossingGuard::step(const SonarSnapshot& sonar,
+std::optional<DriveCommand> CrossingGuard::step(const SonarSnapshot& sonar,
                                                 const OdometrySnapshot& pose,
                                                 double way_bearing_rad, bool rear_clear,
                                                 int64_t now_ns,
@@ -73,7 +73,7 @@ bool CrossingGuard::echo_in_path(const SonarSnapshot& sonar, double gap_m,
                      [&](const EchoPoint& e) { return e.x_m - config_.half_length_m <= gap_m; });
 }
 
-std::optional<GuardCommand> CrossingGuard::idle(const SonarSnapshot& sonar,
+std::optional<DriveCommand> CrossingGuard::idle(const SonarSnapshot& sonar,
                                                 const OdometrySnapshot& pose,
                                                 double way_bearing_rad, int64_t now_ns,
                                                 const std::optional<std::vector<int>>& on_route) {
@@ -106,7 +106,7 @@ std::optional<GuardCommand> CrossingGuard::idle(const SonarSnapshot& sonar,
   return stand("crossing guard: an echo in the path: standing to see whether it moves");
 }
 
-std::optional<GuardCommand> CrossingGuard::back_to_idle(const OdometrySnapshot& pose,
+std::optional<DriveCommand> CrossingGuard::back_to_idle(const OdometrySnapshot& pose,
                                                         const std::string& why) {
   phase_ = Phase::Idle;
   cooling_ = true;
@@ -115,7 +115,7 @@ std::optional<GuardCommand> CrossingGuard::back_to_idle(const OdometrySnapshot& 
   return std::nullopt;
 }
 
-std::optional<GuardCommand> CrossingGuard::look(const SonarSnapshot& sonar,
+std::optional<DriveCommand> CrossingGuard::look(const SonarSnapshot& sonar,
                                                 const OdometrySnapshot& pose, bool rear_clear,
                                                 int64_t now_ns) {
   if (watch_.still()) collect_lane_points(sonar, pose);
@@ -223,7 +223,7 @@ double CrossingGuard::side_room_m(const SonarSnapshot& sonar, int side) const {
   return sonar.max_range_m;
 }
 
-std::optional<GuardCommand> CrossingGuard::wait(const SonarSnapshot& sonar,
+std::optional<DriveCommand> CrossingGuard::wait(const SonarSnapshot& sonar,
                                                 const OdometrySnapshot& pose, bool rear_clear,
                                                 int64_t now_ns) {
   if (watch_.still()) collect_lane_points(sonar, pose);
@@ -233,7 +233,7 @@ std::optional<GuardCommand> CrossingGuard::wait(const SonarSnapshot& sonar,
   // Out of the mover's lane: the front at least standoff_m before the nearest of its echoes.
   if (lane && *lane - robot.along_m - config_.half_length_m < config_.standoff_m) {
     if (rear_clear)
-      return GuardCommand{-config_.reverse_mps, -config_.reverse_mps,
+      return DriveCommand{-config_.reverse_mps, -config_.reverse_mps,
                           "crossing guard: the front is in a mover's lane: backing off"};
     return stand("crossing guard: the front is in a mover's lane, the rear not clear: standing");
   }
@@ -294,7 +294,7 @@ double CrossingGuard::crossing_time_s(double distance_m) const {
   return c.cross_mps / c.accel_mps2 + (distance_m - ramp_m) / c.cross_mps;
 }
 
-std::optional<GuardCommand> CrossingGuard::on_pass(const SonarSnapshot& sonar,
+std::optional<DriveCommand> CrossingGuard::on_pass(const SonarSnapshot& sonar,
                                                    const OdometrySnapshot& pose, int side,
                                                    int64_t now_ns) {
   const CrossingGuardConfig& c = config_;
@@ -328,7 +328,7 @@ std::optional<GuardCommand> CrossingGuard::on_pass(const SonarSnapshot& sonar,
         "crossing",
         side > 0 ? "left" : "right", window_s(side), need_s);
     event_ = why;
-    return GuardCommand{c.cross_mps, c.cross_mps, why};
+    return DriveCommand{c.cross_mps, c.cross_mps, why};
   }
   std::snprintf(why, sizeof why,
                 "crossing guard: the mover passed to the %s (%.1f s off the path, %.1f s needed): "
@@ -354,14 +354,14 @@ std::optional<GuardCommand> CrossingGuard::on_pass(const SonarSnapshot& sonar,
   return sidestep(sonar, pose);
 }
 
-GuardCommand CrossingGuard::turn_towards(double heading_error_rad, const std::string& why) const {
+DriveCommand CrossingGuard::turn_towards(double heading_error_rad, const std::string& why) const {
   // Slower as the heading nears the target: a turn at full speed overshoots by a fifth of a radian.
   const double fraction = std::clamp(std::abs(heading_error_rad) / 0.5, 0.25, 1.0);
   const double w = (heading_error_rad > 0 ? 1 : -1) * fraction * config_.turn_mps;
   return {-w, w, why};
 }
 
-std::optional<GuardCommand> CrossingGuard::sidestep(const SonarSnapshot& sonar,
+std::optional<DriveCommand> CrossingGuard::sidestep(const SonarSnapshot& sonar,
                                                     const OdometrySnapshot& pose) {
   const Frame robot = in_anchor(pose);
   const double out_heading = sidestep_side_ * M_PI / 2;
@@ -376,7 +376,7 @@ std::optional<GuardCommand> CrossingGuard::sidestep(const SonarSnapshot& sonar,
     if (left > 0.02 && !echo_in_path(sonar, config_.blocked_gap_m)) {
       const double error = std::remainder(out_heading - robot.heading_rad, 2 * M_PI);
       const double w = std::clamp(0.3 * error, -0.05, 0.05);
-      return GuardCommand{config_.sidestep_mps - w, config_.sidestep_mps + w,
+      return DriveCommand{config_.sidestep_mps - w, config_.sidestep_mps + w,
                           "crossing guard: stepping aside"};
     }
     sidestep_stage_ = 2;
@@ -390,7 +390,7 @@ std::optional<GuardCommand> CrossingGuard::sidestep(const SonarSnapshot& sonar,
   return stand("crossing guard: stepped aside; waiting for the mover to cross the path");
 }
 
-std::optional<GuardCommand> CrossingGuard::cross(const SonarSnapshot& sonar,
+std::optional<DriveCommand> CrossingGuard::cross(const SonarSnapshot& sonar,
                                                  const OdometrySnapshot& pose, int64_t now_ns) {
   const Frame robot = in_anchor(pose);
   if (robot.along_m >= cross_to_m_) return back_to_idle(pose, "crossed the lane");
@@ -404,7 +404,7 @@ std::optional<GuardCommand> CrossingGuard::cross(const SonarSnapshot& sonar,
     return back_to_idle(pose, "the crossing stalled");
   }
   const double w = std::clamp(-0.5 * robot.heading_rad, -0.08, 0.08);
-  return GuardCommand{config_.cross_mps - w, config_.cross_mps + w,
+  return DriveCommand{config_.cross_mps - w, config_.cross_mps + w,
                       "crossing guard: crossing the mover's lane"};
 }
 

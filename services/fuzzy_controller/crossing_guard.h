@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "services/fuzzy_controller/drive_command.h"
 #include "services/fuzzy_controller/echo_points.h"
 #include "services/fuzzy_controller/goal_tracker.h"
 #include "services/fuzzy_controller/motion_watch.h"
@@ -78,12 +79,6 @@ struct CrossingGuardConfig {
   int right_side_sonar = 7;
 };
 
-struct GuardCommand {
-  double left_mps = 0;
-  double right_mps = 0;
-  std::string reason;
-};
-
 class CrossingGuard {
  public:
   enum class Phase { Idle, Look, Wait, Sidestep, Cross };
@@ -94,7 +89,7 @@ class CrossingGuard {
   // route's waypoint, or the goal) and whether the rear is clear for backing off; with a planned
   // route, `on_route` names the transducers whose echo lies on it, and only those begin a look.
   // nullopt: the guard does not act, the rest of the controller decides.
-  std::optional<GuardCommand> step(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
+  std::optional<DriveCommand> step(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
                                    double way_bearing_rad, bool rear_clear, int64_t now_ns,
                                    const std::optional<std::vector<int>>& on_route = {});
 
@@ -131,22 +126,22 @@ class CrossingGuard {
   std::vector<double> sightings(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
                                 double lane) const;
 
-  std::optional<GuardCommand> idle(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
+  std::optional<DriveCommand> idle(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
                                    double way_bearing_rad, int64_t now_ns,
                                    const std::optional<std::vector<int>>& on_route);
-  std::optional<GuardCommand> look(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
+  std::optional<DriveCommand> look(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
                                    bool rear_clear, int64_t now_ns);
-  std::optional<GuardCommand> wait(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
+  std::optional<DriveCommand> wait(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
                                    bool rear_clear, int64_t now_ns);
-  std::optional<GuardCommand> sidestep(const SonarSnapshot& sonar, const OdometrySnapshot& pose);
-  std::optional<GuardCommand> cross(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
+  std::optional<DriveCommand> sidestep(const SonarSnapshot& sonar, const OdometrySnapshot& pose);
+  std::optional<DriveCommand> cross(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
                                     int64_t now_ns);
   // The mover has passed the path's middle towards `side`: cross, step aside, or wait on.
-  std::optional<GuardCommand> on_pass(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
+  std::optional<DriveCommand> on_pass(const SonarSnapshot& sonar, const OdometrySnapshot& pose,
                                       int side, int64_t now_ns);
   double crossing_time_s(double distance_m) const;
-  std::optional<GuardCommand> back_to_idle(const OdometrySnapshot& pose, const std::string& why);
-  GuardCommand turn_towards(double heading_error_rad, const std::string& why) const;
+  std::optional<DriveCommand> back_to_idle(const OdometrySnapshot& pose, const std::string& why);
+  DriveCommand turn_towards(double heading_error_rad, const std::string& why) const;
 
   CrossingGuardConfig config_;
   MotionWatch watch_;

@@ -38,4 +38,16 @@ std::vector<EchoPoint> map_echo_points(const SonarSnapshot& sonar, double max_ag
   return points;
 }
 
+int echo_in_strip(const std::vector<EchoPoint>& echoes, double direction_rad,
+                  const PathStrip& strip) {
+  const double c = std::cos(-direction_rad), s = std::sin(-direction_rad);
+  for (const EchoPoint& e : echoes) {
+    if (std::abs(e.x_m) <= strip.half_length_m && std::abs(e.y_m) <= strip.half_body_width_m)
+      continue;
+    const double x = c * e.x_m - s * e.y_m, y = s * e.x_m + c * e.y_m;  // the strip's frame
+    if (x > 0 && x <= strip.length_m && std::abs(y) < strip.half_width_m) return e.sonar;
+  }
+  return -1;
+}
+
 }  // namespace pmesh::fuzzy

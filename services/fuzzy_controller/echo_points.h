@@ -34,4 +34,17 @@ std::vector<EchoPoint> axis_echo_points(const SonarSnapshot& sonar, double max_a
 std::vector<EchoPoint> map_echo_points(const SonarSnapshot& sonar, double max_age_s,
                                        const SonarMap& map, const OdometrySnapshot& pose);
 
+// The body's path turned `direction_rad` from the heading: a strip half_width_m each side, from
+// the body's centre (an echo beside the front corners is in the way as much as one ahead of
+// them) to length_m on. The first echo in it (its sonar number), -1 none; an echo inside the
+// body itself (the robot's own frame, half_length_m by half_body_width_m) is none.
+struct PathStrip {
+  double half_length_m = 0.26;  // the body about its centre (508 x 497 mm)
+  double half_body_width_m = 0.25;
+  double half_width_m = 0.25;  // the strip's
+  double length_m = 0.76;
+};
+int echo_in_strip(const std::vector<EchoPoint>& echoes, double direction_rad,
+                  const PathStrip& strip);
+
 }  // namespace pmesh::fuzzy

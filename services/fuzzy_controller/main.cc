@@ -182,6 +182,10 @@ int main(int argc, char** argv) {
                "goal mode with --plan-route: drive along the route while no echo lies in the "
                "path ahead, instead of only steering the rule base by it (off by default)");
   pmesh::fuzzy::RouteFollowConfig follow;
+  bool door_pass = false;
+  app.add_flag("--door-pass", door_pass,
+               "goal mode with --plan-route: drive through a gap on the route narrower than 0.9 m "
+               "squarely, from a point on its axis (off by default; see the README)");
   app.add_option("--follow-cruise", follow.cruise_mps,
                  "with --follow-route: the forward speed along a clear route, m/s")
       ->check(checked(Range::closed(0.05, 0.7, "m/s")))
@@ -307,6 +311,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (follow_route) config.controller.follow_route = follow;
+  if (door_pass && !plan_route) {
+    std::fprintf(stderr, "fuzzy-controller: --door-pass needs --plan-route\n");
+    return 2;
+  }
+  if (door_pass) config.controller.door_pass = pmesh::fuzzy::DoorPassConfig{};
   if (!crossing_guard && app.count("--crossing-walker-speed") > 0) {
     std::fprintf(stderr, "fuzzy-controller: --crossing-walker-speed needs --crossing-guard\n");
     return 2;

@@ -14,20 +14,12 @@ int64_t seconds(double s) {
 
 int RouteFollower::blocking_sonar(const std::vector<EchoPoint>& echoes,
                                   double direction_rad) const {
-  const double half_strip = config_.half_width_m + config_.margin_m;
-  const double c = std::cos(-direction_rad), s = std::sin(-direction_rad);
-  for (const EchoPoint& e : echoes) {
-    const double ex = e.x_m, ey = e.y_m;
-    // A point inside the body itself is no obstacle (an echo off the robot's own frame), as in
-    // TurnClearance.
-    if (std::abs(ex) <= config_.half_length_m && std::abs(ey) <= config_.half_width_m) continue;
-    // In the strip's own frame. It starts at the body's centre, not its front: an echo in the
-    // margin beside the front corners is in the way as much as one ahead of them.
-    const double x = c * ex - s * ey, y = s * ex + c * ey;
-    if (x > 0 && x <= config_.half_length_m + config_.check_ahead_m && std::abs(y) < half_strip)
-      return e.sonar;
-  }
-  return -1;
+  // An echo inside the body itself is no obstacle (an echo off the robot's own frame), as in
+  // TurnClearance.
+  return echo_in_strip(
+      echoes, direction_rad,
+      {config_.half_length_m, config_.half_width_m, config_.half_width_m + config_.margin_m,
+       config_.half_length_m + config_.check_ahead_m});
 }
 
 FollowStep RouteFollower::step(double bearing_rad, double front_m, const SonarSnapshot& sonar,

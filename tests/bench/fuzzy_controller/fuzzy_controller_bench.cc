@@ -21,6 +21,7 @@
 #include "idl/runtime/reader.h"
 #include "idl/runtime/writer.h"
 #include "services/fuzzy_controller/controller_core.h"
+#include "services/fuzzy_controller/door_pass.h"
 #include "services/fuzzy_controller/echo_points.h"
 #include "services/fuzzy_controller/map_matcher.h"
 #include "services/fuzzy_controller/route_follower.h"
@@ -189,6 +190,27 @@ void BM_MapEchoPoints(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MapEchoPoints)->Unit(benchmark::kMicrosecond);
+
+// The door pass's look for a narrow gap (find_doorway, each --door-pass step while idle): a wall
+// with a 0.7 m doorway 2 m along a route that crosses it at a slant, 2 m of route looked along.
+void BM_FindDoorway(benchmark::State& state) {
+  SonarMap map;
+  for (double y = -3; y <= 3; y += 0.05) {
+    int ix, iy;
+    if (std::abs(y - 0.3) >= 0.35 && map.cell_of(2.05, y, ix, iy)) map.set_log_odds(ix, iy, 3);
+  }
+  std::vector<RoutePoint> route;
+  for (int i = 0; i < 40; ++i)
+    route.push_back({0.05 + 0.1 * i, -0.4 + 0.035 * i});
+  bool found = false;
+  for (auto _ : state) {
+    const auto door = find_doorway(map, route, 5, DoorPassConfig{});
+    found = door.has_value();
+    benchmark::DoNotOptimize(door);
+  }
+  state.counters["found"] = found;
+}
+BENCHMARK(BM_FindDoorway)->Unit(benchmark::kMicrosecond);
 
 void BM_ScanToCommandThroughDds(benchmark::State& state) {
   const std::string robot = "fuzzy-bench";

@@ -368,6 +368,11 @@ TEST(FuzzyControllerDds, RouteSettingsWithoutTheirModeAreRefused) {
   EXPECT_EQ(slip_alone.exit_code, 2);
   EXPECT_NE(slip_alone.err.find("--odometry-arc-slip needs --goal"), std::string::npos)
       << slip_alone.err;
+  const auto door_alone =
+      testing::run_program({fc, "--door-pass", "--goal", "2,0", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(door_alone.exit_code, 2);
+  EXPECT_NE(door_alone.err.find("--door-pass needs --plan-route"), std::string::npos)
+      << door_alone.err;
 }
 
 }  // namespace
