@@ -581,6 +581,11 @@ def plots(out, rows):
     return made
 
 
+def section(title, text, body):
+    """A report section: its heading, what it shows, and its table."""
+    return [f"## {title}", "", text, "", body, ""]
+
+
 def write_outputs(out, results, log=print):
     results_file.write_csv(out / "results.csv",
                            [results_file.Column(n, u, get) for n, u, get in COLUMNS], results)
@@ -609,32 +614,33 @@ def write_outputs(out, results, log=print):
     md = ["# Avoidance benchmark", "",
           f"{len(results)} runs ({len(failed)} failed), written {time.strftime('%Y-%m-%d %H:%M')}.",
           "", table_markdown(rows), ""]
-    md += ["## What the collisions began in", "",
-           "From each run's trajectory, at the sample where a count rose. A static collision after "
-           "the run's first moving contact may follow a shove by the walker (the robot pushed, its "
-           "odometry turned); one with no walker before and the robot turning in place is a "
-           "corner swung into something; a moving contact with the robot standing is the "
-           "walker's doing.", "", contacts_markdown(rows), ""]
+    md += section("What the collisions began in",
+                  "From each run's trajectory, at the sample where a count rose. A static "
+                  "collision after the run's first moving contact may follow a shove by the walker "
+                  "(the robot pushed, its odometry turned); one with no walker before and the "
+                  "robot turning in place is a corner swung into something; a moving contact with "
+                  "the robot standing is the walker's doing.", contacts_markdown(rows))
     if by_width:
-        md += ["## Goals reached by the width of the widest route", "",
-               "The roomiest way from start to goal, at its narrowest place (static obstacles "
-               "only; the robot is 0.50 m wide).", "", goals_markdown(by_width), ""]
+        md += section("Goals reached by the width of the widest route",
+                      "The roomiest way from start to goal, at its narrowest place (static "
+                      "obstacles only; the robot is 0.50 m wide).", goals_markdown(by_width))
     if paired:
-        md += ["## Goals, world by world", "",
-               "Each pair of goal controllers over the worlds both ran: the goals, the worlds "
-               "only one of them reached, and a two-sided sign test on those (the chance of a "
-               "split at least this uneven if neither were better). Runs are not repeatable (the "
-               "controller's loop runs on the wall clock), so a few goals between two totals are "
-               "often chance: the p says how often.", "", paired_markdown(paired), ""]
+        md += section("Goals, world by world",
+                      "Each pair of goal controllers over the worlds both ran: the goals, the "
+                      "worlds only one of them reached, and a two-sided sign test on those (the "
+                      "chance of a split at least this uneven if neither were better). Runs are "
+                      "not repeatable (the controller's loop runs on the wall clock), so a few "
+                      "goals between two totals are often chance: the p says how often.",
+                      paired_markdown(paired))
     if by_odometry:
-        md += ["## Goals missed, by where the odometry ended", "",
-               "Goal mode steers by odometry, so the odometry's error at the end of a missed "
-               "goal's run says how far off it was aiming by then (a walker's shove, wheel slip "
-               "in skid-steer turns). A run that wanders longer drifts more: the error shows how "
-               "much dead reckoning could be to blame, not that it was. The last column counts "
-               "the runs that ended within 0.2 m of the goal by odometry: the controller had "
-               "reached it by its own reckoning and stopped, the truth more than 0.3 m away.", "",
-               odometry_markdown(by_odometry), ""]
+        md += section("Goals missed, by where the odometry ended",
+                      "Goal mode steers by odometry, so the odometry's error at the end of a "
+                      "missed goal's run says how far off it was aiming by then (a walker's shove, "
+                      "wheel slip in skid-steer turns). A run that wanders longer drifts more: the "
+                      "error shows how much dead reckoning could be to blame, not that it was. The "
+                      "last column counts the runs that ended within 0.2 m of the goal by "
+                      "odometry: the controller had reached it by its own reckoning and stopped, "
+                      "the truth more than 0.3 m away.", odometry_markdown(by_odometry))
     if failed:
         md += ["## Failed runs", ""] + [f"- `{f['run_id']}`: {f['cause']}" for f in failed] + [""]
     if made:
