@@ -160,6 +160,12 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
   if (auto emergency = safety_.check_emergency(sonar, config_.fusion.max_reading_age_s)) {
     d.mode = emergency->mode;
     d.reason = std::move(emergency->reason);
+    // A door pass does not drive on after it: a frame that near says the door is elsewhere.
+    if (door_pass_) {
+      door_pass_->abort("the emergency stop fired", now_ns);
+      if (!door_pass_->event().empty())
+        d.goal_event += (d.goal_event.empty() ? "" : "; ") + door_pass_->event();
+    }
     if (config_.back_off_from_emergency && turn_clearance_->rear_clear(sonar)) {
       d.left_mps = d.right_mps = -turn_clearance_->config().reverse_mps;
       d.reason += "; backing off (the rear is clear)";

@@ -112,6 +112,22 @@ std::optional<Doorway> fit_wall(const SonarMap& map, Doorway door, const DoorPas
   return door;
 }
 
+// Whether the sonars have seen through the gap: the cells beyond its middle, along the axis, are
+// free in the map. Beams through a doorway carve the room behind it free; a hole in a wall the
+// sonars drew as dotted cells has only unknown cells behind it, and squaring up to one costs
+// seconds for nothing (in replays of the benchmark's doorways worlds, most of the gaps the pass
+// turned back at lay 0.5-3 m from any real door).
+bool seen_through(const SonarMap& map, const Doorway& door, const DoorPassConfig& c) {
+  int free = 0;
+  for (const double t : {0.25, 0.35, 0.45}) {
+    int ix = 0, iy = 0;
+    if (map.cell_of(door.middle.x_m + t * door.axis_x, door.middle.y_m + t * door.axis_y, ix, iy) &&
+        map.log_odds(ix, iy) < c.seen_free_below)
+      ++free;
+  }
+  return free >= 2;
+}
+
 }  // namespace
 
 std::optional<Doorway> find_doorway(const SonarMap& map, const std::vector<RoutePoint>& route,
@@ -135,6 +151,7 @@ std::optional<Doorway> find_doorway(const SonarMap& map, const std::vector<Route
       gap->axis_x = -gap->axis_x;
       gap->axis_y = -gap->axis_y;
     }
+    if (!seen_through(map, *gap, config)) continue;
     if (!best || gap->width_m < best->width_m) best = gap;
   }
   return best;
@@ -187,9 +204,11 @@ std::optional<DriveCommand> DoorPass::begin(const OdometrySnapshot& pose, const 
   started_ns_ = now_ns;
   shifts_ = 0;
   restart_progress();
-  char why[112];
-  std::snprintf(why, sizeof why, "door pass: a %.2f m gap %.2f m ahead, %.2f m off its axis",
-                door_.width_m, -r.along_m, r.across_m);
+  char why[160];
+  std::snprintf(why, sizeof why,
+                "door pass: a %.2f m gap %.2f m ahead, %.2f m off its axis (its middle at %.2f, "
+                "%.2f)",
+                door_.width_m, -r.along_m, r.across_m, door_.middle.x_m, door_.middle.y_m);
   event_ = why;
   if (std::abs(r.across_m) <= config_.position_tolerance_m) {
     stage_ = Stage::Align;
@@ -317,6 +336,11 @@ std::optional<DriveCommand> DoorPass::pass(const OdometrySnapshot& pose, const S
   char why[96];
   std::snprintf(why, sizeof why, "door pass: through the door (%+.2f m off its axis)", r.across_m);
   return DriveCommand{config_.pass_mps - w, config_.pass_mps + w, why};
+}
+
+void DoorPass::abort(const std::string& why, int64_t now_ns) {
+  event_.clear();
+  if (stage_ != Stage::Idle) give_up(why, now_ns);
 }
 
 std::optional<DriveCommand> DoorPass::give_up(const std::string& why, int64_t now_ns) {

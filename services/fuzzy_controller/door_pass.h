@@ -8,8 +8,9 @@
 //
 // So when the route ahead passes a gap in the sonar map narrower than narrow_m (the narrowest line
 // through a route point between obstacle cells that go on as walls beyond it; the wall's line is
-// then fitted to the cells either side), and the robot is at least start_min_m before it and at
-// most start_max_off_m off its axis, DoorPass drives the way a person pushing a trolley would:
+// then fitted to the cells either side; the sonars must have seen free cells through it), and the
+// robot is at least start_min_m before it and at most start_max_off_m off its axis, DoorPass drives
+// the way a person pushing a trolley would:
 //   1. to the point approach_m before the gap's middle on its axis (the wall's normal), turning
 //      on the spot towards it first;
 //   2. turns on the spot to face along the axis, and looks: both middle sonars (3 and 4) must
@@ -22,9 +23,10 @@
 //      middle.
 // It gives the wheels back when something is in the way (an echo of the two middle sonars nearer
 // than blocked_m: a robot on the axis does not see a door frame there; on the way to the axis,
-// an echo in the body's path), when a stage stalls, or when the pass takes too long; the door is
-// then left alone for retry_s. The emergency stop and the turn clearance act on its output as on
-// the follower's. No DDS; the controller core asks it each step, before the route follower.
+// an echo in the body's path), when the core's emergency stop fires (abort), when a stage
+// stalls, or when the pass takes too long; the door is then left alone for retry_s. The emergency
+// stop and the turn clearance act on its output as on the follower's. No DDS; the controller core
+// asks it each step, before the route follower.
 #pragma once
 
 #include <cstdint>
@@ -42,19 +44,21 @@
 namespace pmesh::fuzzy {
 
 struct DoorPassConfig {
-  double narrow_m = 0.8;         // a gap narrower than this is passed squarely (the follower
-                                 // passed 0.8 m and wider in 20-23 of 25 doorways worlds)
-  double min_width_m = 0.55;     // narrower: not a way for the body (0.50 m), left to the others
-  double look_ahead_m = 2.0;     // gaps this far along the route are looked for
-  double search_m = 0.6;         // a gap's sides: obstacle cells this far from a route point
-  double wall_m = 0.25;          // which go on along the line this long, in this share of its
-  double wall_share = 0.5;       // cells: a wall's line (not a corner's two walls)
-  double wall_spread_m = 0.07;   // the cells either side within this of one line: a doorway
-  double approach_m = 0.7;       // the point before the door, on its axis
-  double start_min_m = 0.45;     // nearer the door than this a pass does not begin (turns sweep)
-  double start_max_off_m = 0.6;  // nor farther off its axis (the route is still on its way)
-  double strip_margin_m = 0.03;  // driving to the axis: the path strip beside the body
-  double half_length_m = 0.26;   // the body about its centre (508 x 497 mm)
+  double narrow_m = 0.8;          // a gap narrower than this is passed squarely (the follower
+                                  // passed 0.8 m and wider in 20-23 of 25 doorways worlds)
+  double min_width_m = 0.6;       // narrower: no way for the 0.50 m body; in the benchmark's
+                                  // maps, mostly a hole in a wall the sonars drew sparsely
+  double look_ahead_m = 2.0;      // gaps this far along the route are looked for
+  double search_m = 0.6;          // a gap's sides: obstacle cells this far from a route point
+  double wall_m = 0.25;           // which go on along the line this long, in this share of its
+  double wall_share = 0.5;        // cells: a wall's line (not a corner's two walls)
+  double wall_spread_m = 0.07;    // the cells either side within this of one line: a doorway
+  double seen_free_below = -0.3;  // beyond the gap, cells under this log-odds: seen through
+  double approach_m = 0.7;        // the point before the door, on its axis
+  double start_min_m = 0.45;      // nearer the door than this a pass does not begin (turns sweep)
+  double start_max_off_m = 0.6;   // nor farther off its axis (the route is still on its way)
+  double strip_margin_m = 0.03;   // driving to the axis: the path strip beside the body
+  double half_length_m = 0.26;    // the body about its centre (508 x 497 mm)
   double half_width_m = 0.25;
   double sidestep_m = 0.15;      // a robot this near the axis, nearer than approach_m: step across
   double sonar_ahead_m = 0.245;  // the middle sonars before the centre
@@ -109,6 +113,10 @@ class DoorPass {
                                    const std::vector<RoutePoint>& route, size_t nearest,
                                    const SonarSnapshot& sonar, const std::vector<EchoPoint>& echoes,
                                    int64_t now_ns);
+
+  // Something the core saw ends a pass under way (the emergency stop fired: the door is not
+  // where the map has it); the door is left alone for retry_s. Nothing when idle.
+  void abort(const std::string& why, int64_t now_ns);
 
   Stage stage() const { return stage_; }
   const std::string& event() const { return event_; }  // what changed at the last step, or ""

@@ -24,12 +24,17 @@ constexpr std::array<double, 8> kClear = {5, 5, 5, 5, 5, 5, 5, 5};
 
 // A wall one cell thick along x = 2.05 (the map's cell centres are at odd multiples of 0.05 m)
 // across y in [-3, 3], with a gap of `width_m` centred on y = 0.3.
-SonarMap wall_with_gap(double width_m) {
+SonarMap wall_with_gap(double width_m, bool seen_through = true) {
   SonarMap map;
   for (double y = -3; y <= 3; y += 0.05) {
-    if (std::abs(y - 0.3) < width_m / 2) continue;
     int ix = 0, iy = 0;
-    if (map.cell_of(2.05, y, ix, iy)) map.set_log_odds(ix, iy, 3.0f);
+    if (std::abs(y - 0.3) >= width_m / 2) {
+      if (map.cell_of(2.05, y, ix, iy)) map.set_log_odds(ix, iy, 3.0f);
+      continue;
+    }
+    // The sonars' beams through the gap carved the first metre behind it free.
+    for (double x = 2.15; seen_through && x < 3.1; x += 0.1)
+      if (map.cell_of(x, y, ix, iy)) map.set_log_odds(ix, iy, -1.2f);
   }
   return map;
 }
@@ -72,6 +77,10 @@ TEST(FindDoorway, IgnoresAWideGapOneTooNarrowForTheBodyAndOneBeyondTheLookAhead)
   EXPECT_FALSE(find_doorway(wall_with_gap(0.7), slanted_route(), 5, c).has_value());
 }
 
+TEST(FindDoorway, AGapTheSonarsHaveNotSeenThroughIsAHoleInTheDrawnWallNotADoor) {
+  EXPECT_FALSE(find_doorway(wall_with_gap(0.7, false), slanted_route(), 5, DoorPassConfig{}));
+}
+
 TEST(FindDoorway, AGapBetweenTwoBoxesIsNoDoorway) {
   // Two boxes' outlines (the sonar draws surfaces), 0.7 m apart across the route at x = 2.05,
   // one turned 30 degrees: the faces either side of the gap do not lie on one line.
@@ -95,6 +104,7 @@ TEST(FindDoorway, AGapBetweenTwoBoxesIsNoDoorway) {
   // Without the checks that the sides go on as one wall's line, it would be taken for one.
   DoorPassConfig loose;
   loose.wall_spread_m = 10;
+  loose.seen_free_below = 10;  // unknown cells behind it counted as seen free
   loose.wall_share = 0;
   EXPECT_TRUE(find_doorway(map, slanted_route(), 5, loose).has_value());
 }
@@ -178,6 +188,22 @@ TEST(DoorPass, SomethingInTheDoorwayHandsBackAndTheDoorIsLeftAloneAWhile) {
   EXPECT_FALSE(pass.step(drive.pose, map, route, at, clear, {}, drive.now_ns + 1'000'000));
   const int64_t later = drive.now_ns + static_cast<int64_t>((pass.config().retry_s + 1) * 1e9);
   EXPECT_TRUE(pass.step(drive.pose, map, route, at, clear, {}, later));
+}
+
+TEST(DoorPass, AnAbortEndsAPassUnderWayAndLeavesTheDoorAlone) {
+  const SonarMap map = wall_with_gap(0.7);
+  const std::vector<RoutePoint> route = slanted_route();
+  const SonarSnapshot clear = ring(kClear, kClear);
+  DoorPass pass;
+  pass.abort("the emergency stop fired", kNow);  // idle: nothing to end
+  EXPECT_TRUE(pass.event().empty());
+  const OdometrySnapshot before{kNow, 1.2, 0.1, 0.0};
+  ASSERT_TRUE(pass.step(before, map, route, nearest(route, before), clear, {}, kNow));
+  pass.abort("the emergency stop fired", kNow + 100'000'000);
+  EXPECT_EQ(pass.stage(), DoorPass::Stage::Idle);
+  EXPECT_EQ(pass.event(), "door pass: the emergency stop fired: handing back");
+  EXPECT_FALSE(
+      pass.step(before, map, route, nearest(route, before), clear, {}, kNow + 200'000'000));
 }
 
 TEST(DoorPass, AMiddleSonarSeeingTheWallMovesTheDoorAndTheRobotStepsAcross) {
