@@ -95,7 +95,7 @@ struct ControllerConfig {
   // route instead of handing the rule base its bearing (RouteFollower); the rule base decides
   // whenever an echo lies in the path.
   std::optional<RouteFollowConfig> follow_route;
-  // Goal mode with `route` only, off unless given: a gap on the route narrower than 0.9 m is
+  // Goal mode with `route` only, off unless given: a gap of 0.6-0.8 m on the route is
   // driven through squarely, from a point on its axis (DoorPass), before the follower decides.
   std::optional<DoorPassConfig> door_pass;
   // Off unless given: before any turn in place, check with the whole sonar ring that it would not

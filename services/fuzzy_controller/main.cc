@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
   pmesh::fuzzy::RouteFollowConfig follow;
   bool door_pass = false;
   app.add_flag("--door-pass", door_pass,
-               "goal mode with --plan-route: drive through a gap on the route narrower than 0.9 m "
+               "goal mode with --plan-route: drive through a 0.6-0.8 m gap on the route "
                "squarely, from a point on its axis (off by default; see the README)");
   app.add_option("--follow-cruise", follow.cruise_mps,
                  "with --follow-route: the forward speed along a clear route, m/s")
