@@ -28,10 +28,8 @@ std::optional<double> first_obstacle(const SonarMap& map, double x, double y, do
 
 // Whether the obstacle goes on past a hit at `at_m` along the ray: `share` of the samples of the
 // next wall_m are obstacle cells. A doorway's frames go on as a wall, along the line; two walls
-// met at a corner, or a box's face, are crossed by it and left behind within a cell or two (the
-// sonar draws only the surfaces it sees). The benchmark's rooms showed why this matters: gaps
-// between clutter taken for doors were squared up to in a map that had them 0.1-0.2 m off, and
-// the robot touched their sides.
+// met at a corner are crossed by it and left behind within a cell or two (the sonar draws only
+// the surfaces it sees).
 bool goes_on(const SonarMap& map, double x, double y, double dx, double dy, double at_m,
              double wall_m, double share) {
   const double step = map.cell_m() / 2;
