@@ -31,6 +31,11 @@ LINKS = {
             ("StereoFrame", "StereoObstacle", "WheelCommand")),
 }
 LINK_TOPICS = ("StereoFrame", "StereoObstacle", "WheelCommand")
+# Topics whose writer keeps pace with its CPU, not with the simulated clock: stereo-depth
+# processes only the newest of the frame pairs it took at one wake-up, so on a loaded machine (CI
+# runs two tests at once) it writes fewer. The smoke check holds their written count to no more
+# than the loss-free run's 1.5 times, and more than none; a CI run wrote 38 against 80 at 60 % loss.
+PACED_BY_CPU = frozenset({"StereoObstacle"})
 # The topics' own profiles (idl/runtime/qos_profile.h), for the loss check.
 DEFAULT_RELIABLE = {"StereoFrame": False, "StereoObstacle": False, "WheelCommand": True}
 
@@ -436,7 +441,8 @@ def smoke_checks(c, plan, all_results):
                     rcv = r["metrics"]["links"][t]["received"]
                     if rcv > w:
                         bad.append(f"{r['run_id']} {t}: received {rcv} > written {w}")
-                    if w0 > 0 and not 0.5 * w0 <= w <= 1.5 * w0:
+                    low = 0.0 if t in PACED_BY_CPU else 0.5 * w0
+                    if w0 > 0 and not (low <= w <= 1.5 * w0 and w > 0):
                         bad.append(f"{r['run_id']} {t}: {w} written against {w0} in the loss-free "
                                    "run of the same duration")
     return bad

@@ -166,6 +166,16 @@ class ResultsTest(unittest.TestCase):
         self.assertTrue(any("accounted" in x for x in qos_loss.smoke_checks(c, plan, missing)))
         lossy_free = [fake_result(0, 0.9, run_id=plan[0].run_id)] + good[1:]
         self.assertTrue(any("loss-free" in x for x in qos_loss.smoke_checks(c, plan, lossy_free)))
+        # stereo-depth writes fewer StereoObstacle on a loaded machine (it skips stale frames): a
+        # CI run wrote 38 against 80. None written, or more than 1.5 times, is still wrong.
+        def at_60(written):
+            return good[:2] + [fake_result(60, 0.4, written=written, run_id=plan[2].run_id)]
+        self.assertEqual(qos_loss.smoke_checks(c, plan, at_60(38)), [])
+        self.assertTrue(any("written against" in x for x in qos_loss.smoke_checks(c, plan, at_60(200))))
+        none = at_60(10)
+        none[2]["metrics"]["links"]["StereoObstacle"].update(written=0, received=0, lost=0,
+                                                             delivered_share=0)
+        self.assertTrue(any("written against" in x for x in qos_loss.smoke_checks(c, plan, none)))
 
     def test_summary_and_firsts(self):
         c = qos_loss.load_config("smoke")
