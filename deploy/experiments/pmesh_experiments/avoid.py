@@ -355,28 +355,31 @@ def goals_missed_by_odometry(results):
     return rows
 
 
+def markdown_table(header, rows):
+    """A markdown table: the column titles, then a row of cells for each of `rows`."""
+    line = lambda cells: "| " + " | ".join(str(c) for c in cells) + " |"
+    return "\n".join([line(header), "|" + "---|" * len(header)] + [line(r) for r in rows])
+
+
 def odometry_markdown(rows):
-    lines = ["| controller | goals missed | odometry off < 0.3 m at the end | 0.3 - 1 m | 1 m "
-             "or more | of those 0.3 m or more: a walker's contact | stopped at the goal by "
-             "odometry |", "|---|---|---|---|---|---|---|"]
-    for g in rows:
-        lines.append(f"| {g['controller']} | {g['missed']} | {g['under_0_3']} | "
-                     f"{g['from_0_3_to_1']} | {g['from_1']} | {g['off_with_walker']} | "
-                     f"{g['stopped_at_odometry_goal']} |")
-    return "\n".join(lines)
+    return markdown_table(
+        ["controller", "goals missed", "odometry off < 0.3 m at the end", "0.3 - 1 m",
+         "1 m or more", "of those 0.3 m or more: a walker's contact",
+         "stopped at the goal by odometry"],
+        [[g["controller"], g["missed"], g["under_0_3"], g["from_0_3_to_1"], g["from_1"],
+          g["off_with_walker"], g["stopped_at_odometry_goal"]] for g in rows])
 
 
 def contacts_markdown(rows):
-    lines = ["| kind | controller | static collisions | after a walker's contact | turning in place, "
-             "no walker before | other | moving collisions | robot driving at the contact |",
-             "|---|---|---|---|---|---|---|---|"]
-    for r in rows:
-        other = r["static_collisions"] - r["static_collisions_after_push"] - \
-            r["static_collisions_turning"]
-        lines.append(f"| {r['kind']} | {r['controller']} | {r['static_collisions']} | "
-                     f"{r['static_collisions_after_push']} | {r['static_collisions_turning']} | "
-                     f"{other} | {r['moving_collisions']} | {r['moving_collisions_driving']} |")
-    return "\n".join(lines)
+    return markdown_table(
+        ["kind", "controller", "static collisions", "after a walker's contact",
+         "turning in place, no walker before", "other", "moving collisions",
+         "robot driving at the contact"],
+        [[r["kind"], r["controller"], r["static_collisions"], r["static_collisions_after_push"],
+          r["static_collisions_turning"],
+          r["static_collisions"] - r["static_collisions_after_push"]
+          - r["static_collisions_turning"],
+          r["moving_collisions"], r["moving_collisions_driving"]] for r in rows])
 
 
 def goals_by_route_width(results):
@@ -394,13 +397,13 @@ def goals_by_route_width(results):
 
 
 def goals_markdown(rows):
-    lines = ["| controller | widest route m | goal runs | reached | share |", "|---|---|---|---|---|"]
-    for g in rows:
-        span = f"{g['from_m']:.1f} - {g['to_m']:.1f}" if g["to_m"] != math.inf \
-            else f"{g['from_m']:.1f} and wider"
-        lines.append(f"| {g['controller']} | {span} | {g['runs']} | {g['reached']} | "
-                     f"{100 * g['reached'] / g['runs']:.0f} % |")
-    return "\n".join(lines)
+    def span(g):
+        return (f"{g['from_m']:.1f} - {g['to_m']:.1f}" if g["to_m"] != math.inf
+                else f"{g['from_m']:.1f} and wider")
+    return markdown_table(
+        ["controller", "widest route m", "goal runs", "reached", "share"],
+        [[g["controller"], span(g), g["runs"], g["reached"],
+          f"{100 * g['reached'] / g['runs']:.0f} %"] for g in rows])
 
 
 def sign_test_p(a, b):
@@ -447,13 +450,12 @@ def goals_paired(results):
 
 
 def paired_markdown(rows):
-    lines = ["| first | second | worlds | goals (first, second) | only the first | only the second "
-             "| sign test p |", "|---|---|---|---|---|---|---|"]
-    for g in rows:
-        lines.append(f"| {g['first']} | {g['second']} | {g['worlds']} | "
-                     f"{g['both'] + g['only_first']}, {g['both'] + g['only_second']} | "
-                     f"{g['only_first']} | {g['only_second']} | {g['sign_test_p']:.3f} |")
-    return "\n".join(lines)
+    return markdown_table(
+        ["first", "second", "worlds", "goals (first, second)", "only the first", "only the second",
+         "sign test p"],
+        [[g["first"], g["second"], g["worlds"],
+          f"{g['both'] + g['only_first']}, {g['both'] + g['only_second']}", g["only_first"],
+          g["only_second"], f"{g['sign_test_p']:.3f}"] for g in rows])
 
 
 def _mean(xs):
@@ -512,25 +514,21 @@ def _fmt(v, d=2):
 
 
 def table_markdown(rows):
-    head = ("| kind | controller | runs ok/all | static coll. (runs) | moving coll. | min clear. m "
-            "(mean) | mean speed m/s | p95 | clear-way speed | stuck % | visited % | wide doors "
-            "passed | goals reached | time to goal s |")
-    head = head.replace("| moving coll. |", "| moving coll. (driving) |")
-    lines = [head, "|" + "---|" * 14]
-    for r in rows:
-        goals = f"{r['goals_reached']}/{r['goal_runs']}" if r["goal_runs"] else "-"
-        doors = f"{r['wide_doors_passed']}/{r['wide_doors']}" if r["wide_doors"] else "-"
-        lines.append(
-            f"| {r['kind']} | {r['controller']} | {r['ok']}/{r['runs']} | {r['static_collisions']} "
-            f"({r['runs_with_static_collision']}) | {r['moving_collisions']} "
-            f"({r['moving_collisions_driving']}) | "
-            f"{_fmt(r['min_clearance_m'], 3)} ({_fmt(r['mean_min_clearance_m'], 3)}) | "
-            f"{_fmt(r['mean_speed_mps'], 3)} | {_fmt(r['p95_speed_mps'], 3)} | "
-            f"{_fmt(r['clear_mean_speed_mps'], 3)} | "
-            f"{_fmt(None if r['stuck_share'] is None else r['stuck_share'] * 100, 1)} | "
-            f"{_fmt(None if r['visited_share'] is None else r['visited_share'] * 100, 1)} | "
-            f"{doors} | {goals} | {_fmt(r['time_to_goal_s'], 1)} |")
-    return "\n".join(lines)
+    def share(x):
+        return _fmt(None if x is None else x * 100, 1)
+    return markdown_table(
+        ["kind", "controller", "runs ok/all", "static coll. (runs)", "moving coll. (driving)",
+         "min clear. m (mean)", "mean speed m/s", "p95", "clear-way speed", "stuck %", "visited %",
+         "wide doors passed", "goals reached", "time to goal s"],
+        [[r["kind"], r["controller"], f"{r['ok']}/{r['runs']}",
+          f"{r['static_collisions']} ({r['runs_with_static_collision']})",
+          f"{r['moving_collisions']} ({r['moving_collisions_driving']})",
+          f"{_fmt(r['min_clearance_m'], 3)} ({_fmt(r['mean_min_clearance_m'], 3)})",
+          _fmt(r["mean_speed_mps"], 3), _fmt(r["p95_speed_mps"], 3),
+          _fmt(r["clear_mean_speed_mps"], 3), share(r["stuck_share"]), share(r["visited_share"]),
+          f"{r['wide_doors_passed']}/{r['wide_doors']}" if r["wide_doors"] else "-",
+          f"{r['goals_reached']}/{r['goal_runs']}" if r["goal_runs"] else "-",
+          _fmt(r["time_to_goal_s"], 1)] for r in rows])
 
 
 def badness(r):
