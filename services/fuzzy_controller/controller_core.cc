@@ -8,6 +8,15 @@
 
 namespace pmesh::fuzzy {
 
+namespace {
+
+// A behaviour's transition joins the step's others ("" is none), for the log.
+void add_event(std::string& events, const std::string& event) {
+  if (!event.empty()) events += (events.empty() ? "" : "; ") + event;
+}
+
+}  // namespace
+
 ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
     : engine_(std::move(engine)),
       config_(std::move(config)),
@@ -163,8 +172,7 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
     // A door pass does not drive on after it: a frame that near says the door is elsewhere.
     if (door_pass_) {
       door_pass_->abort("the emergency stop fired", now_ns);
-      if (!door_pass_->event().empty())
-        d.goal_event += (d.goal_event.empty() ? "" : "; ") + door_pass_->event();
+      add_event(d.goal_event, door_pass_->event());
     }
     if (config_.back_off_from_emergency && turn_clearance_->rear_clear(sonar)) {
       d.left_mps = d.right_mps = -turn_clearance_->config().reverse_mps;
@@ -285,8 +293,7 @@ bool ControllerCore::guard_crossing(Decision& d, const SonarSnapshot& sonar, int
   }
   const std::optional<DriveCommand> g = crossing_->step(
       sonar, *odometry_, way_bearing, turn_clearance_->rear_clear(sonar), now_ns, on_route);
-  if (!crossing_->event().empty())
-    d.goal_event += (d.goal_event.empty() ? "" : "; ") + crossing_->event();
+  add_event(d.goal_event, crossing_->event());
   if (!g) return false;
   take_wheels(d, g->left_mps, g->right_mps, "; " + g->reason);
   return true;
@@ -322,8 +329,7 @@ bool ControllerCore::pass_door(Decision& d, const SonarSnapshot& sonar, int64_t 
   const std::optional<DriveCommand> c = door_pass_->step(
       pose, route_->map(), on_route ? route_->route().points : kNoRoute,
       on_route ? route_->nearest_point(pose).index : 0, sonar, placed_echoes(sonar, pose), now_ns);
-  if (!door_pass_->event().empty())
-    d.goal_event += (d.goal_event.empty() ? "" : "; ") + door_pass_->event();
+  add_event(d.goal_event, door_pass_->event());
   if (!c) return false;
   take_wheels(d, c->left_mps, c->right_mps, "; " + c->reason);
   apply_turn_clearance(d, sonar);

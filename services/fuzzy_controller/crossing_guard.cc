@@ -355,10 +355,7 @@ std::optional<DriveCommand> CrossingGuard::on_pass(const SonarSnapshot& sonar,
 }
 
 DriveCommand CrossingGuard::turn_towards(double heading_error_rad, const std::string& why) const {
-  // Slower as the heading nears the target: a turn at full speed overshoots by a fifth of a radian.
-  const double fraction = std::clamp(std::abs(heading_error_rad) / 0.5, 0.25, 1.0);
-  const double w = (heading_error_rad > 0 ? 1 : -1) * fraction * config_.turn_mps;
-  return {-w, w, why};
+  return turn_on_the_spot(heading_error_rad, config_.turn_mps, 0.25, why);
 }
 
 std::optional<DriveCommand> CrossingGuard::sidestep(const SonarSnapshot& sonar,

@@ -278,10 +278,7 @@ std::optional<DriveCommand> DoorPass::confirm(const InDoor& r, const OdometrySna
   // 0.1 m, and it was drawn from a drifting pose).
   const double to_wall = -r.along_m - config_.sonar_ahead_m;
   auto sees_through = [&](int index) {
-    for (const SonarRange& s : sonar.readings)
-      if (s.index == index && fresh_echo(s, sonar, config_.max_reading_age_s))
-        return s.range_m > to_wall + config_.see_through_m;
-    return true;  // no echo
+    return nearest(sonar, {index}) > to_wall + config_.see_through_m;  // no echo: through
   };
   const bool left = sees_through(config_.ahead_sonars.front());
   const bool right = sees_through(config_.ahead_sonars.back());
@@ -349,14 +346,11 @@ std::optional<DriveCommand> DoorPass::give_up(const std::string& why, int64_t no
 }
 
 DriveCommand DoorPass::turn_towards(double error_rad, const char* why) const {
-  // Slower near the target heading: a turn on the spot at full speed overshoots.
-  const double fraction = std::clamp(std::abs(error_rad) / 0.5, 0.3, 1.0);
-  const double w = (error_rad > 0 ? 1 : -1) * fraction * config_.turn_mps;
-  return {-w, w, why};
+  return turn_on_the_spot(error_rad, config_.turn_mps, 0.3, why);
 }
 
 double DoorPass::nearest(const SonarSnapshot& sonar, const std::vector<int>& group) const {
-  double nearest = sonar.max_range_m;
+  double nearest = std::numeric_limits<double>::infinity();
   for (const SonarRange& r : sonar.readings)
     if (fresh_echo(r, sonar, config_.max_reading_age_s) &&
         std::find(group.begin(), group.end(), r.index) != group.end())
@@ -365,14 +359,7 @@ double DoorPass::nearest(const SonarSnapshot& sonar, const std::vector<int>& gro
 }
 
 bool DoorPass::blocked_ahead(const SonarSnapshot& sonar) const {
-  for (const SonarRange& r : sonar.readings) {
-    if (!fresh_echo(r, sonar, config_.max_reading_age_s)) continue;
-    const auto& ahead = config_.ahead_sonars;
-    if (std::find(ahead.begin(), ahead.end(), r.index) != ahead.end() &&
-        r.range_m < config_.blocked_m)
-      return true;
-  }
-  return false;
+  return nearest(sonar, config_.ahead_sonars) < config_.blocked_m;
 }
 
 void DoorPass::restart_progress() {

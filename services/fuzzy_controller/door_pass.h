@@ -143,7 +143,7 @@ class DoorPass {
   std::optional<DriveCommand> give_up(const std::string& why, int64_t now_ns);
   DriveCommand turn_towards(double error_rad, const char* why) const;
   bool blocked_ahead(const SonarSnapshot& sonar) const;
-  // The nearest fresh echo of the group's transducers (max range: none).
+  // The nearest fresh echo of the group's transducers (infinity: none).
   double nearest(const SonarSnapshot& sonar, const std::vector<int>& group) const;
   // Progress towards the stage's end, for the stall check; restarted with each stage.
   void restart_progress();

@@ -13,4 +13,10 @@ struct DriveCommand {
   std::string reason;
 };
 
+// A turn on the spot towards a heading `error_rad` away (left positive) at up to turn_mps a wheel,
+// slower within 0.5 rad of it (down to min_fraction of turn_mps): a turn at full speed overshoots
+// by a fifth of a radian.
+DriveCommand turn_on_the_spot(double error_rad, double turn_mps, double min_fraction,
+                              std::string why);
+
 }  // namespace pmesh::fuzzy
