@@ -92,6 +92,7 @@ int main(int argc, char** argv) {
   std::string trajectory_csv;
   double goal_radius = 0;
   bool gyro = false;
+  bool true_odometry = false;
   pmesh::sim::RateGyroConfig gyro_config;
 
   CLI::App app{
@@ -141,6 +142,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(checked(Range::closed(-0.1, 0.1)))
       ->needs(gyro_flag);
+  app.add_flag("--true-odometry", true_odometry,
+               "a diagnostic no robot has: the SIP's pose is the true pose (from the start or the "
+               "last SETO), with no slip, no drift and a walker's push seen; shows what a perfect "
+               "odometry would give")
+      ->excludes(gyro_flag);
   app.add_flag("--headless", headless,
                "accepted for compatibility: there is no GUI, the simulator is always headless");
   app.add_flag("--no-camera", no_camera, "do not render or publish the stereo camera");
@@ -246,6 +252,7 @@ int main(int argc, char** argv) {
   sim_config.seed = seed;
   sim_config.sonar.noise_stddev_m = sonar_noise;
   if (gyro) sim_config.gyro = gyro_config;
+  sim_config.true_odometry = true_odometry;
 
   return pmesh::run_service("pioneer-sim", common, [&](pmesh::ServiceContext& ctx) {
     const std::string world_path = resolve_world(world);
@@ -281,6 +288,8 @@ int main(int argc, char** argv) {
           "random walk {} deg/sqrt(s), scale error {}",
           gyro_config.bias_deg_s, gyro_config.noise_deg_per_sqrt_s, gyro_config.scale_error);
     }
+    if (sim_config.true_odometry)
+      spdlog::info("--true-odometry: the SIP's pose is the true pose, not dead reckoning");
     // Tests and scripts wait for this line to know the server is up (and which port it took).
     std::printf("pioneer-sim ready: arcos %s:%u\n", bind.c_str(), server.port());
     std::fflush(stdout);

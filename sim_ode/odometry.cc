@@ -28,6 +28,11 @@ void Odometry::advance(double v, double w, double dt) {
   distance_ += std::abs(v) * dt;
 }
 
+void Odometry::follow(double x_mm, double y_mm, double theta_rad) {
+  distance_ += std::hypot(x_mm - x_, y_mm - y_);
+  reset(x_mm, y_mm, theta_rad);
+}
+
 void Odometry::reset(double x_mm, double y_mm, double theta_rad) {
   x_ = x_mm;
   y_ = y_mm;

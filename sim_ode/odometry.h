@@ -15,6 +15,8 @@ class Odometry {
   // With a gyro (rate_gyro.h): the heading turns by the gyro's rate, the wheels give the speed.
   void integrate_with_gyro(double left_mm_s, double right_mm_s, double gyro_rad_s, double dt);
   void reset(double x_mm = 0, double y_mm = 0, double theta_rad = 0);
+  // Takes the pose as given and counts the way to it (the simulator's --true-odometry).
+  void follow(double x_mm, double y_mm, double theta_rad);
 
   double x_mm() const { return x_; }
   double y_mm() const { return y_; }

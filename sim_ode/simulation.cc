@@ -27,6 +27,7 @@ Simulation::Simulation(const WorldSpec& spec, SimConfig config)
         g.seed = config.seed ^ 0x9e3779b97f4a7c15ULL;  // its own stream, not the sonar's
         return RateGyro(g);
       }()),
+      odometry_origin_(start_),
       sonar_([&] {
         SonarConfig s = config.sonar;
         s.seed = config.seed;
@@ -79,16 +80,7 @@ void Simulation::step() {
 
   left_measured_ = robot_.left_wheel_speed() * 1000;
   right_measured_ = robot_.right_wheel_speed() * 1000;
-  if (gyro_) {
-    // At rest the firmware holds the heading (it recalibrates the gyro's zero there) rather than
-    // integrating the bias and noise of a robot that does not turn.
-    const double rate = robot_.parked() ? 0.0 : gyro_->measure(robot_.yaw_rate(), dt);
-    odometry_.integrate_with_gyro(left_measured_, right_measured_, rate, dt);
-    odometry_world_.integrate_with_gyro(left_measured_, right_measured_, rate, dt);
-  } else {
-    odometry_.integrate(left_measured_, right_measured_, dt);
-    odometry_world_.integrate(left_measured_, right_measured_, dt);
-  }
+  update_odometry(dt);
   left_stall_.update(motors_enabled_ ? targets_.left_mm_s : 0, left_measured_, now);
   right_stall_.update(motors_enabled_ ? targets_.right_mm_s : 0, right_measured_, now);
 
@@ -106,6 +98,25 @@ void Simulation::step() {
          truth_.moving_collision_count(), front_distance_now(pose)});
   }
   sonar_.update(world_, pose, now);
+}
+
+void Simulation::update_odometry(double dt) {
+  if (config_.true_odometry) {
+    const Pose2D p = robot_.pose();
+    const Pose2D& o = odometry_origin_;
+    const double dx = p.x - o.x, dy = p.y - o.y, c = std::cos(o.theta), s = std::sin(o.theta);
+    odometry_.follow((c * dx + s * dy) * 1000, (-s * dx + c * dy) * 1000, p.theta - o.theta);
+    odometry_world_.follow(p.x * 1000, p.y * 1000, p.theta);
+  } else if (gyro_) {
+    // At rest the firmware holds the heading (it recalibrates the gyro's zero there) rather than
+    // integrating the bias and noise of a robot that does not turn.
+    const double rate = robot_.parked() ? 0.0 : gyro_->measure(robot_.yaw_rate(), dt);
+    odometry_.integrate_with_gyro(left_measured_, right_measured_, rate, dt);
+    odometry_world_.integrate_with_gyro(left_measured_, right_measured_, rate, dt);
+  } else {
+    odometry_.integrate(left_measured_, right_measured_, dt);
+    odometry_world_.integrate(left_measured_, right_measured_, dt);
+  }
 }
 
 void Simulation::record_final_sample() {
@@ -188,6 +199,7 @@ void Simulation::reset_odometry() {
     controller_.set_velocity(0);
   }
   odometry_.reset();
+  odometry_origin_ = robot_.pose();
 }
 void Simulation::set_velocity(double mm_s) {
   position_.cancel_translation();

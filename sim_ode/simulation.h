@@ -35,6 +35,10 @@ struct SimConfig {
   // The optional gyro (rate_gyro.h): when set, the odometry's heading comes from it, and the
   // CONFIG reply says gyro type 2. Its seed is derived from `seed`.
   std::optional<RateGyroConfig> gyro;
+  // A diagnostic, not a robot: the odometry is the true pose (from the start pose, or from where
+  // the last SETO was), so a run shows what a perfect odometry would give. No slip, no drift, and
+  // a push by a walker is seen. The gyro, if set, is then unused.
+  bool true_odometry = false;
   Pioneer3atParams robot;
   MotionLimits limits;
   SonarConfig sonar;
@@ -110,6 +114,7 @@ class Simulation : public RobotPort {
 
  private:
   double front_distance_now(const Pose2D& pose) const;  // -1: nothing ahead
+  void update_odometry(double dt);
 
   struct StallDetector {
     double since_s = -1;
@@ -126,6 +131,7 @@ class Simulation : public RobotPort {
   Odometry odometry_;        // the robot's own, reset by SETO
   Odometry odometry_world_;  // never reset, from the start pose: for the picture
   std::optional<RateGyro> gyro_;
+  Pose2D odometry_origin_;  // --true-odometry: the true pose where the odometry's frame begins
   SonarRing sonar_;
   BumpRings bumpers_;
   TruthMonitor truth_;

@@ -310,5 +310,37 @@ TEST(Simulation, SetoResetsTheOdometryNotTheTruth) {
   EXPECT_EQ(sim.truth_state().pose.x, x);
 }
 
+// --true-odometry: through a slipping turn and a SETO the SIP pose is the truth's, in the
+// odometry's frame; without it the same run drifts (the check that the diagnostic changes
+// something).
+TEST(Simulation, TrueOdometryIsTheTruePoseFromTheLastSeto) {
+  SimConfig config;
+  config.true_odometry = true;
+  Simulation sim(open_floor(), config);
+  Simulation wheels(open_floor());
+  for (Simulation* s : {&sim, &wheels}) {
+    s->set_wheel_velocities(100, 400);
+    s->run_for(3.0);
+  }
+  const auto odometry_error = [](Simulation& s, const Pose2D& origin) {
+    const RobotTelemetry t = s.take_telemetry();
+    const Pose2D p = s.truth_state().pose;
+    const double c = std::cos(origin.theta), si = std::sin(origin.theta);
+    const double dx = p.x - origin.x, dy = p.y - origin.y;
+    return std::hypot(t.odom_x_mm / 1000 - (c * dx + si * dy),
+                      t.odom_y_mm / 1000 - (-si * dx + c * dy)) +
+           std::abs(heading_change(p.theta - origin.theta, t.odom_theta_rad));
+  };
+  EXPECT_LT(odometry_error(sim, sim.start_pose()), 1e-6);
+  EXPECT_GT(odometry_error(wheels, wheels.start_pose()), 1e-3);
+
+  sim.reset_odometry();
+  const Pose2D origin = sim.truth_state().pose;
+  sim.set_wheel_velocities(300, -100);
+  sim.run_for(2.0);
+  EXPECT_LT(odometry_error(sim, origin), 1e-6);
+  EXPECT_GT(sim.odometry().distance_mm(), 500);
+}
+
 }  // namespace
 }  // namespace pmesh::sim
