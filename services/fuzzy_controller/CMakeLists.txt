@@ -32,7 +32,7 @@ add_library(pmesh_fuzzy_core STATIC
   internal/fll_checks.cc
   internal/fll_diagnostics.cc)
 target_link_libraries(pmesh_fuzzy_core PUBLIC PkgConfig::FUZZYLITE pmesh_validation)
-pmesh_export_headers(pmesh_fuzzy_core HEADERS sensor_snapshot.h CORE)
+pmesh_export_headers(pmesh_fuzzy_core HEADERS sensor_snapshot.h robot_frame.h CORE)
 
 add_library(pmesh_fuzzy_service STATIC controller_service.cc)
 target_link_libraries(pmesh_fuzzy_service PUBLIC pmesh_fuzzy_core pmesh_service)

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "services/fuzzy_controller/robot_frame.h"
+
 namespace pmesh::fuzzy {
 
 namespace {
@@ -257,10 +259,10 @@ std::vector<int> ControllerCore::echoes_on_route(const std::vector<EchoPoint>& e
   // The echoes where the map explains them: a wall drawn beside the route stays beside it.
   const std::vector<RoutePoint>& points = route_->route().points;
   const size_t from = route_->nearest_point(pose).index;
-  const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
+  const RobotFrame frame(pose);
   std::vector<int> on;
   for (const EchoPoint& e : echoes) {
-    const double x = pose.x_m + c * e.x_m - s * e.y_m, y = pose.y_m + s * e.x_m + c * e.y_m;
+    const auto [x, y] = frame.to_odometry(e.x_m, e.y_m);
     double walked = 0;
     for (size_t k = from; k < points.size() && walked <= ahead_m; ++k) {
       if (k > from)

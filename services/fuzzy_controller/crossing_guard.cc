@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "services/fuzzy_controller/robot_frame.h"
+
 namespace pmesh::fuzzy {
 namespace {
 
@@ -168,13 +170,13 @@ std::vector<double> CrossingGuard::sightings(const SonarSnapshot& sonar,
 }
 
 void CrossingGuard::collect_lane_points(const SonarSnapshot& sonar, const OdometrySnapshot& pose) {
-  const double c = std::cos(pose.theta_rad), sn = std::sin(pose.theta_rad);
+  const RobotFrame frame(pose);
   for (const SonarRange& r : sonar.readings) {
     if (!contains(config_.middle_sonars, r.index) || !watch_.occluded(r.index)) continue;
     const EchoPoint e = on_axis(r, watch_.range_m(r.index));
-    const double x = e.x_m, y = e.y_m;
-    if (x <= 0) continue;
-    lane_points_.push_back({pose.x_m + c * x - sn * y, pose.y_m + sn * x + c * y});
+    if (e.x_m <= 0) continue;
+    const FramePoint p = frame.to_odometry(e.x_m, e.y_m);
+    lane_points_.push_back({p.x_m, p.y_m});
   }
   const size_t keep = static_cast<size_t>(std::max(1, config_.lane_points));
   if (lane_points_.size() > keep)

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "services/fuzzy_controller/robot_frame.h"
+
 namespace pmesh::fuzzy {
 
 EchoPoint on_axis(const SonarRange& r, double range_m) {
@@ -19,7 +21,7 @@ std::vector<EchoPoint> axis_echo_points(const SonarSnapshot& sonar, double max_a
 std::vector<EchoPoint> map_echo_points(const SonarSnapshot& sonar, double max_age_s,
                                        const SonarMap& map, const OdometrySnapshot& pose) {
   std::vector<EchoPoint> points;
-  const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
+  const RobotFrame frame(pose);
   for (const SonarRange& r : sonar.readings) {
     if (!fresh_echo(r, sonar, max_age_s)) continue;
     EchoPoint p = on_axis(r, r.range_m);
@@ -28,9 +30,9 @@ std::vector<EchoPoint> map_echo_points(const SonarSnapshot& sonar, double max_ag
     if (const std::optional<MapPoint> cell =
             map.explanation(m.x_m, m.y_m, m.heading_rad, m.half_beam_rad, m.range_m)) {
       // Back into the robot frame.
-      const double dx = cell->x_m - pose.x_m, dy = cell->y_m - pose.y_m;
-      p.x_m = c * dx + s * dy;
-      p.y_m = -s * dx + c * dy;
+      const FramePoint seen = frame.to_robot(cell->x_m, cell->y_m);
+      p.x_m = seen.x_m;
+      p.y_m = seen.y_m;
       p.explained = true;
     }
     points.push_back(p);

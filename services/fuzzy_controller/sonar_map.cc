@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "services/fuzzy_controller/robot_frame.h"
+
 namespace pmesh::fuzzy {
 
 SonarMap::SonarMap(SonarMapConfig config) : config_(config) {
@@ -33,9 +35,9 @@ int SonarMap::integrate(const SonarSnapshot& sonar, const OdometrySnapshot& pose
 
 MapReading reading_in_map(const SonarRange& r, const SonarSnapshot& sonar,
                           const OdometrySnapshot& pose) {
-  const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
-  return {pose.x_m + c * r.x_m - s * r.y_m,
-          pose.y_m + s * r.x_m + c * r.y_m,
+  const FramePoint transducer = RobotFrame(pose).to_odometry(r.x_m, r.y_m);
+  return {transducer.x_m,
+          transducer.y_m,
           pose.theta_rad + r.heading_rad,
           drawn_half_beam_rad(sonar),
           r.range_m,
