@@ -17,6 +17,7 @@ add_library(pmesh_fuzzy_core STATIC
   route_planner.cc
   route_guide.cc
   door_pass.cc
+  give_way.cc
   drive_command.cc
   route_follower.cc
   echo_points.cc

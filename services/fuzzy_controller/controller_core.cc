@@ -58,6 +58,13 @@ ControllerCore::ControllerCore(FuzzyEngine engine, ControllerConfig config)
   if (config_.crossing && !config_.goal)
     throw std::invalid_argument("the crossing guard needs goal mode (its odometry pose)");
   if (config_.crossing) crossing_.emplace(*config_.crossing);
+  if (config_.give_way && !config_.goal)
+    throw std::invalid_argument("giving way needs goal mode (its odometry pose)");
+  if (config_.give_way) {
+    GiveWayConfig c = *config_.give_way;
+    c.max_reading_age_s = config_.fusion.max_reading_age_s;
+    give_way_.emplace(c);
+  }
   if (config_.arc_slip && !config_.goal)
     throw std::invalid_argument("the arc slip correction needs goal mode (its odometry pose)");
   if (config_.arc_slip) arc_slip_.emplace(*config_.arc_slip);
@@ -203,6 +210,7 @@ Decision ControllerCore::step(const SonarSnapshot& sonar,
   }
   d.left_mps = d.fuzzy_left_mps;
   d.right_mps = d.fuzzy_right_mps;
+  if (give_way(d, sonar)) return d;
   if (guard_crossing(d, sonar, now_ns)) return d;
   if (pass_door(d, sonar, now_ns)) return d;
   if (follow_route(d, sonar, now_ns)) return d;
@@ -274,6 +282,23 @@ std::vector<int> ControllerCore::echoes_on_route(const std::vector<EchoPoint>& e
     }
   }
   return on;
+}
+
+bool ControllerCore::give_way(Decision& d, const SonarSnapshot& sonar) {
+  // Goal mode: step() has returned already when the pose was stale.
+  if (!give_way_ || !odometry_) return false;
+  // With a map: the echoes it explains are walls (the pose in the map's frame, as it was drawn).
+  std::vector<int> explained;
+  if (route_)
+    if (const std::optional<OdometrySnapshot> pose = goal_->pose())
+      for (const EchoPoint& e : placed_echoes(sonar, *pose))
+        if (e.explained) explained.push_back(e.sonar);
+  const std::optional<DriveCommand> c = give_way_->step(sonar, *odometry_, explained);
+  add_event(d.goal_event, give_way_->event());
+  if (!c) return false;
+  take_wheels(d, c->left_mps, c->right_mps, "; " + c->reason);
+  apply_turn_clearance(d, sonar);
+  return true;
 }
 
 bool ControllerCore::guard_crossing(Decision& d, const SonarSnapshot& sonar, int64_t now_ns) {

@@ -35,6 +35,7 @@
 #include "services/fuzzy_controller/door_pass.h"
 #include "services/fuzzy_controller/echo_points.h"
 #include "services/fuzzy_controller/fuzzy_engine.h"
+#include "services/fuzzy_controller/give_way.h"
 #include "services/fuzzy_controller/goal_tracker.h"
 #include "services/fuzzy_controller/input_fusion.h"
 #include "services/fuzzy_controller/route_follower.h"
@@ -109,6 +110,9 @@ struct ControllerConfig {
   // Goal mode only, off unless given: stop and look at an echo that appears in the path, and wait
   // for a mover to cross before driving on (CrossingGuard).
   std::optional<CrossingGuardConfig> crossing;
+  // Goal mode only, off unless given: step aside for a mover coming down the way towards the
+  // robot, and stand until it has passed (GiveWay).
+  std::optional<GiveWayConfig> give_way;
   // Goal mode only, off unless given: shift every odometry pose by the skid steer's sideways slide
   // in arcs (ArcSlipCorrection) before the goal, the map and the guard read it.
   std::optional<ArcSlipConfig> arc_slip;
@@ -187,6 +191,7 @@ class ControllerCore {
   std::optional<DoorPass> door_pass_;         // goal mode with config_.door_pass
   std::optional<TurnClearance> turn_clearance_;
   std::optional<CrossingGuard> crossing_;      // goal mode with config_.crossing
+  std::optional<GiveWay> give_way_;            // goal mode with config_.give_way
   std::optional<ArcSlipCorrection> arc_slip_;  // goal mode with config_.arc_slip
   std::optional<OdometrySnapshot> odometry_;   // the latest odometry pose (arc slip corrected)
   int goal_side_ = 0;  // where the goal lies at this step: +1 left, -1 right, 0 no goal
@@ -196,6 +201,7 @@ class ControllerCore {
   // A behaviour (guard, door pass, follower) drives this step instead of the rule base.
   void take_wheels(Decision& d, double left_mps, double right_mps, const std::string& reason);
   bool guard_crossing(Decision& d, const SonarSnapshot& sonar, int64_t now_ns);
+  bool give_way(Decision& d, const SonarSnapshot& sonar);
   // The scan's echoes placed where the sonar map explains them (map_echo_points), worked out at
   // most once a step: the crossing guard and the route follower both read them.
   const std::vector<EchoPoint>& placed_echoes(const SonarSnapshot& sonar,

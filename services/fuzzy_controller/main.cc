@@ -226,6 +226,11 @@ int main(int argc, char** argv) {
                "goal mode: when an echo appears in the path, stand and look whether it moves; wait "
                "for a mover to cross, stepping aside for room, then cross behind it (off by "
                "default: the published controller treats every echo alike)");
+  bool give_way = false;
+  app.add_flag("--give-way", give_way,
+               "goal mode: when an echo ahead comes nearer at a walker's pace (a person coming "
+               "down the way), step to the side with more room and stand until it has passed "
+               "(off by default: the published controller treats every echo alike)");
   double arc_slip_ahead = 0;
   app.add_option("--odometry-arc-slip", arc_slip_ahead,
                  "goal mode: in arcs the skid steer turns about a point this far ahead of its "
@@ -322,6 +327,8 @@ int main(int argc, char** argv) {
   }
   if (lacks_goal(crossing_guard, "--crossing-guard")) return 2;
   if (crossing_guard) config.controller.crossing = crossing;
+  if (lacks_goal(give_way, "--give-way")) return 2;
+  if (give_way) config.controller.give_way = pmesh::fuzzy::GiveWayConfig{};
   if (lacks_goal(arc_slip_ahead != 0, "--odometry-arc-slip")) return 2;
   if (arc_slip_ahead != 0) config.controller.arc_slip = pmesh::fuzzy::ArcSlipConfig{arc_slip_ahead};
   if (turn_clearance) config.controller.turn_clearance = pmesh::fuzzy::TurnClearanceConfig{};

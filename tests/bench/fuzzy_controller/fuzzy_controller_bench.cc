@@ -23,6 +23,7 @@
 #include "services/fuzzy_controller/controller_core.h"
 #include "services/fuzzy_controller/door_pass.h"
 #include "services/fuzzy_controller/echo_points.h"
+#include "services/fuzzy_controller/give_way.h"
 #include "services/fuzzy_controller/map_matcher.h"
 #include "services/fuzzy_controller/route_follower.h"
 #include "services/fuzzy_controller/route_planner.h"
@@ -192,13 +193,20 @@ void BM_MapEchoPoints(benchmark::State& state) {
 BENCHMARK(BM_MapEchoPoints)->Unit(benchmark::kMicrosecond);
 
 // The door pass's look for a narrow gap (find_doorway, each --door-pass step while idle): a wall
-// with a 0.7 m doorway 2 m along a route that crosses it at a slant, 2 m of route looked along.
+// with a 0.7 m doorway 2 m along a route that crosses it at a slant, free cells seen behind it,
+// 2 m of route looked along.
 void BM_FindDoorway(benchmark::State& state) {
   SonarMap map;
   for (double y = -3; y <= 3; y += 0.05) {
     int ix, iy;
     if (std::abs(y - 0.3) >= 0.35 && map.cell_of(2.05, y, ix, iy)) map.set_log_odds(ix, iy, 3);
   }
+  // Seen free through the doorway, as the pass asks before it takes a gap for a door.
+  for (double x = 2.2; x <= 2.55; x += 0.05)
+    for (double y = 0.0; y <= 0.6; y += 0.05) {
+      int ix, iy;
+      if (map.cell_of(x, y, ix, iy)) map.set_log_odds(ix, iy, -2);
+    }
   std::vector<RoutePoint> route;
   for (int i = 0; i < 40; ++i)
     route.push_back({0.05 + 0.1 * i, -0.4 + 0.035 * i});
@@ -211,6 +219,23 @@ void BM_FindDoorway(benchmark::State& state) {
   state.counters["found"] = found;
 }
 BENCHMARK(BM_FindDoorway)->Unit(benchmark::kMicrosecond);
+
+// The give-way's watch on the middle sonars (each --give-way step): every reading new, as when
+// each scan carries a fresh one of all four, the robot driving at 0.35 m/s towards a wall.
+void BM_GiveWayStep(benchmark::State& state) {
+  GiveWay guard;
+  SonarSnapshot scan = ring_scan([](int s) { return 2.0 + 0.1 * s; });
+  OdometrySnapshot pose;
+  for (auto _ : state) {
+    scan.stamp_ns += 320'000'000;
+    pose.stamp_ns = scan.stamp_ns;
+    pose.x_m += 0.35 * 0.32;
+    for (SonarRange& r : scan.readings)
+      r.range_m = std::max(0.5, r.range_m - 0.35 * 0.32);
+    benchmark::DoNotOptimize(guard.step(scan, pose));
+  }
+}
+BENCHMARK(BM_GiveWayStep)->Unit(benchmark::kMicrosecond);
 
 void BM_ScanToCommandThroughDds(benchmark::State& state) {
   const std::string robot = "fuzzy-bench";

@@ -373,6 +373,11 @@ TEST(FuzzyControllerDds, RouteSettingsWithoutTheirModeAreRefused) {
   EXPECT_EQ(door_alone.exit_code, 2);
   EXPECT_NE(door_alone.err.find("--door-pass needs --plan-route"), std::string::npos)
       << door_alone.err;
+  const auto give_way_alone =
+      testing::run_program({fc, "--give-way", "--eval", "1", "1", "1"}, 30s);
+  EXPECT_EQ(give_way_alone.exit_code, 2);
+  EXPECT_NE(give_way_alone.err.find("--give-way needs --goal"), std::string::npos)
+      << give_way_alone.err;
 }
 
 }  // namespace
