@@ -74,13 +74,20 @@ Drive drive(const Corridor& world, double seconds, GiveWay* guard, double turnin
   return run;
 }
 
+// A corridor half_m each side of the middle, and a walker coming down it from from_x_m on the
+// line y_m at 0.5 m/s.
+Corridor walker_coming(double half_m, double from_x_m, double y_m) {
+  Corridor world;
+  world.half_m = half_m;
+  world.oncoming_from_x_m = from_x_m;
+  world.oncoming_y_m = y_m;
+  return world;
+}
+
 TEST(GiveWay, APersonComingDownTheCorridorIsSteppedAsideForAndPasses) {
   // A 2 m corridor, the walker a little left of the middle: the robot steps right, stands, and
   // drives on once the walker has gone by.
-  Corridor world;
-  world.half_m = 1.0;
-  world.oncoming_from_x_m = 6.0;
-  world.oncoming_y_m = 0.2;
+  const Corridor world = walker_coming(1.0, 6.0, 0.2);
   GiveWay guard;
   const Drive run = drive(world, 25, &guard);
   EXPECT_FALSE(run.touched) << run.events;
@@ -95,10 +102,7 @@ TEST(GiveWay, APersonComingDownTheCorridorIsSteppedAsideForAndPasses) {
 
 TEST(GiveWay, WithoutItTheSameWalkerTouchesTheRobot) {
   // The scene is a fair test: driving on and stopping for the echo, the robot is walked into.
-  Corridor world;
-  world.half_m = 1.0;
-  world.oncoming_from_x_m = 6.0;
-  world.oncoming_y_m = 0.2;
+  const Corridor world = walker_coming(1.0, 6.0, 0.2);
   EXPECT_TRUE(drive(world, 25, nullptr).touched);
 }
 
@@ -106,10 +110,7 @@ TEST(GiveWay, NearTheMiddleTheSideWithMoreRoomIsTaken) {
   // The middle sonars cannot say on which side of the middle the walker is. The robot drives
   // 0.3 m right of the middle of a 2.2 m corridor, the walker 0.1 m right of it: the robot steps
   // to the left, where the wall is farther, as far as it can, and the walker passes.
-  Corridor world;
-  world.half_m = 1.1;
-  world.oncoming_from_x_m = 5.0;
-  world.oncoming_y_m = -0.1;
+  const Corridor world = walker_coming(1.1, 5.0, -0.1);
   GiveWay guard;
   const Drive run = drive(world, 20, &guard, 0, -0.3);
   EXPECT_FALSE(run.touched) << run.events;
@@ -120,10 +121,7 @@ TEST(GiveWay, NearTheMiddleTheSideWithMoreRoomIsTaken) {
 TEST(GiveWay, AWalkerOffToTheSideIsNeverSteppedTowards) {
   // In a 3 m hall the walker comes 0.95 m left of the robot's line, seen nearest by an outer
   // sonar or by the middle ones: the robot never steps to the left, and nothing touches.
-  Corridor world;
-  world.half_m = 1.5;
-  world.oncoming_from_x_m = 5.0;
-  world.oncoming_y_m = 0.95;
+  const Corridor world = walker_coming(1.5, 5.0, 0.95);
   GiveWay guard;
   const Drive run = drive(world, 20, &guard);
   EXPECT_FALSE(run.touched) << run.events;
@@ -166,11 +164,9 @@ TEST(GiveWay, AnArcPastTheWallsIsNotAPersonComing) {
 }
 
 TEST(GiveWay, WithNoRoomBesideTheWalkerItIsLeftToTheRestOfTheController) {
-  // 1.2 m between the walls: a 0.5 m walker and a 0.5 m robot cannot pass with 0.15 m to the
-  // walls and 0.1 m between them.
-  Corridor world;
-  world.half_m = 0.6;
-  world.oncoming_from_x_m = 5.0;
+  // 1.2 m between the walls: a 0.5 m walker in the middle and a 0.5 m robot 0.15 m from a wall
+  // do not fit side by side.
+  const Corridor world = walker_coming(0.6, 5.0, 0.0);
   GiveWay guard;
   const Drive run = drive(world, 10, &guard);
   EXPECT_FALSE(run.acted) << run.events;
@@ -184,10 +180,7 @@ TEST(GiveWayInCore, TakesTheWheelsFirstAndNeedsGoalMode) {
                std::invalid_argument);
   config.goal = GoalConfig{8, 0};
   ControllerCore core(FuzzyEngine::from_file(PMESH_FUZZY_GOAL_RULES), config);
-  Corridor world;
-  world.half_m = 1.0;
-  world.oncoming_from_x_m = 5.0;
-  world.oncoming_y_m = 0.2;
+  const Corridor world = walker_coming(1.0, 5.0, 0.2);
   Sonars sonars;
   Robot robot;
   bool gave_way = false;
