@@ -404,7 +404,7 @@ int ControllerCore::more_open_side(const SonarSnapshot& sonar) const {
     double d = sonar.max_range_m;
     for (const SonarRange& r : sonar.readings) {
       if (!fresh_echo(r, sonar, config_.fusion.max_reading_age_s)) continue;
-      if (std::find(group.begin(), group.end(), r.index) != group.end()) d = std::min(d, r.range_m);
+      if (in_group(group, r.index)) d = std::min(d, r.range_m);
     }
     return d;
   };

@@ -9,10 +9,6 @@
 namespace pmesh::fuzzy {
 namespace {
 
-bool contains(const std::vector<int>& sonars, int k) {
-  return std::find(sonars.begin(), sonars.end(), k) != sonars.end();
-}
-
 DriveCommand stand(std::string why) {
   return {0, 0, std::move(why)};
 }
@@ -34,11 +30,8 @@ std::optional<DriveCommand> CrossingGuard::step(const SonarSnapshot& sonar,
                                                 double way_bearing_rad, bool rear_clear,
                                                 int64_t now_ns,
                                                 const std::optional<std::vector<int>>& on_route) {
-  if (last_pose_ && pose.stamp_ns > last_pose_->stamp_ns) {
-    const double dt = static_cast<double>(pose.stamp_ns - last_pose_->stamp_ns) * 1e-9;
-    const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
-    speed_mps_ = (c * (pose.x_m - last_pose_->x_m) + s * (pose.y_m - last_pose_->y_m)) / dt;
-  }
+  if (last_pose_)
+    if (const std::optional<double> v = forward_speed_mps(*last_pose_, pose)) speed_mps_ = *v;
   last_pose_ = pose;
   event_.clear();
   watch_.update(sonar, pose);
@@ -62,7 +55,7 @@ std::vector<EchoPoint> CrossingGuard::path_echoes(
   const double half_path = config_.half_width_m + config_.path_margin_m;
   std::vector<EchoPoint> in_path;
   for (const EchoPoint& e : axis_echo_points(sonar, config_.watch.max_reading_age_s)) {
-    if (!contains(config_.middle_sonars, e.sonar) || (only && !contains(*only, e.sonar))) continue;
+    if (!in_group(config_.middle_sonars, e.sonar) || (only && !in_group(*only, e.sonar))) continue;
     if (e.x_m > 0 && std::abs(e.y_m) <= half_path) in_path.push_back(e);
   }
   return in_path;
@@ -148,7 +141,7 @@ std::vector<double> CrossingGuard::sightings(const SonarSnapshot& sonar,
   const double c = std::cos(robot.heading_rad), sn = std::sin(robot.heading_rad);
   const double half_beam = drawn_half_beam_rad(sonar);
   for (const SonarRange& r : sonar.readings) {
-    if (!contains(config_.lane_sonars, r.index) || !watch_.occluded(r.index)) continue;
+    if (!in_group(config_.lane_sonars, r.index) || !watch_.occluded(r.index)) continue;
     const double range = watch_.range_m(r.index);
     const double a0 = robot.along_m + c * r.x_m - sn * r.y_m;
     const double c0 = robot.across_m + sn * r.x_m + c * r.y_m;
@@ -172,7 +165,7 @@ std::vector<double> CrossingGuard::sightings(const SonarSnapshot& sonar,
 void CrossingGuard::collect_lane_points(const SonarSnapshot& sonar, const OdometrySnapshot& pose) {
   const RobotFrame frame(pose);
   for (const SonarRange& r : sonar.readings) {
-    if (!contains(config_.middle_sonars, r.index) || !watch_.occluded(r.index)) continue;
+    if (!in_group(config_.middle_sonars, r.index) || !watch_.occluded(r.index)) continue;
     const EchoPoint e = on_axis(r, watch_.range_m(r.index));
     if (e.x_m <= 0) continue;
     const FramePoint p = frame.to_odometry(e.x_m, e.y_m);

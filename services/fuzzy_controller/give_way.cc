@@ -10,10 +10,6 @@
 namespace pmesh::fuzzy {
 namespace {
 
-bool watched(const std::vector<int>& sonars, int k) {
-  return std::find(sonars.begin(), sonars.end(), k) != sonars.end();
-}
-
 const char* side_name(int side) {
   return side > 0 ? "left" : "right";
 }
@@ -50,13 +46,7 @@ std::optional<GiveWay::Oncoming> GiveWay::oncoming(const SonarSnapshot& sonar,
   const GiveWayConfig& c = config_;
   // The robot's speed along its heading, to put each echo where the robot was when it came back
   // (a reading is up to a SIP cycle old when the scan first carries it).
-  double speed_mps = 0;
-  if (last_pose_ && pose.stamp_ns > last_pose_->stamp_ns) {
-    const double dt = static_cast<double>(pose.stamp_ns - last_pose_->stamp_ns) * 1e-9;
-    speed_mps = (std::cos(pose.theta_rad) * (pose.x_m - last_pose_->x_m) +
-                 std::sin(pose.theta_rad) * (pose.y_m - last_pose_->y_m)) /
-                dt;
-  }
+  const double speed_mps = last_pose_ ? forward_speed_mps(*last_pose_, pose).value_or(0.0) : 0.0;
   const RobotFrame frame(pose);
   const double scan_s = static_cast<double>(sonar.stamp_ns) * 1e-9;
   struct Seen {
@@ -66,7 +56,7 @@ std::optional<GiveWay::Oncoming> GiveWay::oncoming(const SonarSnapshot& sonar,
   std::vector<Seen> seen;
   for (const SonarRange& r : sonar.readings) {
     if (r.index < 0 || r.index >= static_cast<int>(tracks_.size()) ||
-        !watched(c.watch_sonars, r.index) || !fresh_reading(r, c.max_reading_age_s))
+        !in_group(c.watch_sonars, r.index) || !fresh_reading(r, c.max_reading_age_s))
       continue;
     Track& track = tracks_[static_cast<size_t>(r.index)];
     const double reading_s = scan_s - r.age_s;
@@ -80,13 +70,13 @@ std::optional<GiveWay::Oncoming> GiveWay::oncoming(const SonarSnapshot& sonar,
       const EchoPoint e = on_axis(r, r.range_m);
       const FramePoint p = frame.to_odometry(e.x_m - speed_mps * r.age_s, e.y_m);
       track.sightings.push_back(
-          {r.range_m, p.x_m, p.y_m, pose.theta_rad, watched(explained, r.index)});
+          {r.range_m, p.x_m, p.y_m, pose.theta_rad, in_group(explained, r.index)});
       if (track.sightings.size() > 3) track.sightings.erase(track.sightings.begin());
     }
     if (!approaching(track)) continue;
     const Sighting& last = track.sightings.back();
     seen.push_back(
-        {last.range_m, frame.to_robot(last.x_m, last.y_m).y_m, watched(c.middle_sonars, r.index)});
+        {last.range_m, frame.to_robot(last.x_m, last.y_m).y_m, in_group(c.middle_sonars, r.index)});
   }
   // One transducer's echo coming nearer twice running. Once is not enough: a post entering the
   // cones in front of the wall they saw moves every middle echo 0.3-0.6 m nearer in one reading.
@@ -222,8 +212,7 @@ std::optional<DriveCommand> GiveWay::begin(const SonarSnapshot& sonar, const Odo
 }
 
 double GiveWay::across_m(const OdometrySnapshot& pose) const {
-  const double c = std::cos(anchor_.theta_rad), s = std::sin(anchor_.theta_rad);
-  return side_ * (-s * (pose.x_m - anchor_.x_m) + c * (pose.y_m - anchor_.y_m));
+  return side_ * RobotFrame(anchor_).to_robot(pose.x_m, pose.y_m).y_m;
 }
 
 std::optional<DriveCommand> GiveWay::step_aside(const SonarSnapshot& sonar,

@@ -40,7 +40,7 @@ FusedInput InputFusion::sonar_min(const SonarSnapshot& sonar, const std::vector<
   double nearest = std::numeric_limits<double>::infinity();
   bool any = false;
   for (const SonarRange& r : sonar.readings) {
-    if (std::find(group.begin(), group.end(), r.index) == group.end()) continue;
+    if (!in_group(group, r.index)) continue;
     if (!fresh_reading(r, config_.max_reading_age_s)) continue;
     any = true;
     if (path_only && r.echo && !echo_in_path(sonar, r)) continue;  // beside the robot: clear ahead

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 
 #include "services/fuzzy_controller/goal_tracker.h"
 
@@ -34,5 +35,16 @@ class RobotFrame {
  private:
   double x_m_, y_m_, c_, s_;
 };
+
+// The robot's speed along its heading at `to`, from the pose `from` before it; nullopt unless `to`
+// is the newer.
+inline std::optional<double> forward_speed_mps(const OdometrySnapshot& from,
+                                               const OdometrySnapshot& to) {
+  if (to.stamp_ns <= from.stamp_ns) return std::nullopt;
+  const double dt = static_cast<double>(to.stamp_ns - from.stamp_ns) * 1e-9;
+  return (std::cos(to.theta_rad) * (to.x_m - from.x_m) +
+          std::sin(to.theta_rad) * (to.y_m - from.y_m)) /
+         dt;
+}
 
 }  // namespace pmesh::fuzzy

@@ -73,7 +73,7 @@ std::optional<SafetyStop> SafetyPolicy::check_emergency(const SonarSnapshot& sca
   for (const SonarRange& r : scan.readings) {
     if (!fresh_echo(r, scan, max_reading_age_s)) continue;
     const auto& group = config_.emergency_sonars;
-    if (std::find(group.begin(), group.end(), r.index) == group.end()) continue;
+    if (!in_group(group, r.index)) continue;
     if (r.range_m < config_.emergency_stop_m && (!nearest || r.range_m < nearest->range_m))
       nearest = &r;
   }

@@ -3,6 +3,7 @@
 // and StereoObstacle samples; tests build them directly.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -42,6 +43,11 @@ inline bool fresh_reading(const SonarRange& r, double max_age_s) {
 inline bool fresh_echo(const SonarRange& r, const SonarSnapshot& sonar, double max_age_s) {
   return r.echo && fresh_reading(r, max_age_s) && r.range_m < sonar.max_range_m &&
          std::isfinite(r.range_m);
+}
+
+// Whether transducer `index` is one of `group` (a rule's list of sonars, ARCOS numbering).
+inline bool in_group(const std::vector<int>& group, int index) {
+  return std::find(group.begin(), group.end(), index) != group.end();
 }
 
 struct StereoSnapshot {

@@ -55,7 +55,7 @@ bool TurnClearance::group_clear(const SonarSnapshot& sonar, const std::vector<in
                                 double clear_m) const {
   bool any = false;
   for (const SonarRange& r : sonar.readings) {
-    if (std::find(group.begin(), group.end(), r.index) == group.end()) continue;
+    if (!in_group(group, r.index)) continue;
     if (!fresh_reading(r, config_.max_reading_age_s)) continue;
     any = true;
     if (fresh_echo(r, sonar, config_.max_reading_age_s) && r.range_m < clear_m) return false;
