@@ -400,13 +400,10 @@ bool ControllerCore::wait_for_clear(Decision& d, int64_t now_ns) {
 
 int ControllerCore::more_open_side(const SonarSnapshot& sonar) const {
   const TurnHoldConfig& c = config_.turn_hold;
+  // No echo counts as the sonar's range.
   auto nearest = [&](const std::vector<int>& group) {
-    double d = sonar.max_range_m;
-    for (const SonarRange& r : sonar.readings) {
-      if (!fresh_echo(r, sonar, config_.fusion.max_reading_age_s)) continue;
-      if (in_group(group, r.index)) d = std::min(d, r.range_m);
-    }
-    return d;
+    return std::min(sonar.max_range_m,
+                    nearest_echo_m(sonar, group, config_.fusion.max_reading_age_s));
   };
   const double left = nearest(c.left_forward_sonars);
   const double right = nearest(c.right_forward_sonars);

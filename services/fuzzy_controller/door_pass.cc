@@ -350,11 +350,7 @@ DriveCommand DoorPass::turn_towards(double error_rad, const char* why) const {
 }
 
 double DoorPass::nearest(const SonarSnapshot& sonar, const std::vector<int>& group) const {
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const SonarRange& r : sonar.readings)
-    if (fresh_echo(r, sonar, config_.max_reading_age_s) && in_group(group, r.index))
-      nearest = std::min(nearest, r.range_m);
-  return nearest;
+  return nearest_echo_m(sonar, group, config_.max_reading_age_s);
 }
 
 bool DoorPass::blocked_ahead(const SonarSnapshot& sonar) const {

@@ -133,15 +133,8 @@ double GiveWay::side_room_m(const SonarSnapshot& sonar, int side) const {
 }
 
 bool GiveWay::blocked(const SonarSnapshot& sonar, int side) const {
-  for (const SonarRange& r : sonar.readings) {
-    // The front ring's transducers that look out to that side: 1-3 left, 4-6 right.
-    const bool that_side =
-        side > 0 ? (r.index >= 1 && r.index <= 3) : (r.index >= 4 && r.index <= 6);
-    if (that_side && fresh_echo(r, sonar, config_.max_reading_age_s) &&
-        r.range_m < config_.blocked_m)
-      return true;
-  }
-  return false;
+  const std::vector<int>& that_side = side > 0 ? config_.left_out_sonars : config_.right_out_sonars;
+  return nearest_echo_m(sonar, that_side, config_.max_reading_age_s) < config_.blocked_m;
 }
 
 std::optional<DriveCommand> GiveWay::begin(const SonarSnapshot& sonar, const OdometrySnapshot& pose,

@@ -70,6 +70,9 @@ struct GiveWayConfig {
   double turn_mps = 0.3;    // wheel speed of the turns on the spot
   double max_step_s = 6.0;  // stepping longer: face the way where it is
   double max_wait_s = 15.0;
+  // The front ring's transducers that look out to each side, for blocked_m.
+  std::vector<int> left_out_sonars{1, 2, 3};
+  std::vector<int> right_out_sonars{4, 5, 6};
   double blocked_m = 0.2;      // an echo this near, stepping that way: face the way there
   double cooldown_m = 1.0;     // after giving way, quiet until the robot has moved this far
   double half_width_m = 0.25;  // the body about its centre (508 x 497 mm)

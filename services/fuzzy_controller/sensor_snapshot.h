@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace pmesh::fuzzy {
@@ -48,6 +49,16 @@ inline bool fresh_echo(const SonarRange& r, const SonarSnapshot& sonar, double m
 // Whether transducer `index` is one of `group` (a rule's list of sonars, ARCOS numbering).
 inline bool in_group(const std::vector<int>& group, int index) {
   return std::find(group.begin(), group.end(), index) != group.end();
+}
+
+// The nearest fresh echo (fresh_echo with max_age_s) of the group's transducers; infinity: none.
+inline double nearest_echo_m(const SonarSnapshot& sonar, const std::vector<int>& group,
+                             double max_age_s) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const SonarRange& r : sonar.readings)
+    if (fresh_echo(r, sonar, max_age_s) && in_group(group, r.index))
+      nearest = std::min(nearest, r.range_m);
+  return nearest;
 }
 
 struct StereoSnapshot {
